@@ -35,6 +35,7 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
   parallel_for_chunks(sides, 64, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(std::size_t(nx) * ny), dirs(std::size_t(nx) * ny);
     std::vector<std::uint32_t> perm(pts.size());
+    std::vector<SurfacePoint> points(pts.size());
     for (std::size_t s = begin; s < end; ++s) {
       std::uint32_t* out = targets.data() + s * std::size_t(k);
       if (!emits[s]) continue;
@@ -46,9 +47,10 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
       // Pair point and direction strata at random (a Latin pairing of the two grids).
       for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
       for (std::size_t i = perm.size(); i > 1; --i) std::swap(perm[i - 1], perm[rng.uniform_int(std::uint32_t(i))]);
+      scene.sample_points(patch, pts, points);
       std::uint16_t sky = 0, lost = 0;
       for (int r = 0; r < k; ++r) {
-        const SurfacePoint sp = scene.sample_point(patch, pts[r].x, pts[r].y);
+        const SurfacePoint& sp = points[r];
         const Vec3 n = back ? -sp.normal : sp.normal;
         const Point2 u = dirs[perm[r]];
         const Vec3 d = Frame::from_normal(n).to_world(sample_cosine_hemisphere(u.x, u.y));

@@ -21,14 +21,15 @@ DirectSun compute_direct_sun(const Scene& scene, const RayCaster& caster, const 
   d.rays = std::uint64_t(n) * m;
   parallel_for_chunks(n, 128, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(m);
+    std::vector<SurfacePoint> points(m);
     for (std::size_t i = begin; i < end; ++i) {
       // A stream of its own, apart from the form factors' streams of the same seed.
       Rng rng = Rng::for_task(seed ^ 0x73756e6c6974ULL, i);
       stratified_2d(rng, nx, ny, pts);
       int lit = 0;
       double cf = 0, cb = 0;
-      for (const Point2& u : pts) {
-        const SurfacePoint sp = scene.sample_point(PatchId(i), u.x, u.y);
+      scene.sample_points(PatchId(i), pts, points);
+      for (const SurfacePoint& sp : points) {
         const double c = dot(sp.normal, sun);
         if (c == 0) continue;
         if (caster.occluded(Ray::leaving(sp, sun))) continue;

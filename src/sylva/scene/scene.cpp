@@ -329,35 +329,55 @@ Bounds Scene::bounds() const {
 }
 
 SurfacePoint Scene::sample_point(PatchId id, double u1, double u2) const {
-  const Patch& p = m_patches[id];
   SurfacePoint sp;
-  sp.patch = id;
+  const Point2 uv{u1, u2};
+  sample_points(id, {&uv, 1}, {&sp, 1});
+  return sp;
+}
+
+void Scene::sample_points(PatchId id, std::span<const Point2> uv, std::span<SurfacePoint> out) const {
+  SYLVA_CHECK(uv.size() == out.size(), "{} sample coordinates for {} points", uv.size(), out.size());
+  const Patch& p = m_patches[id];
   if (p.shape == PatchShape::disc) {
     const Disc& d = m_discs[p.first];
-    const Point2 q = sample_disk_concentric(u1, u2);
     const Frame f = Frame::from_normal(p.normal);
-    sp.position = Vec3(d.centre) + f.to_world({q.x * d.radius, q.y * d.radius, 0.0});
-    sp.normal = p.normal;
-    return sp;
+    for (std::size_t i = 0; i < uv.size(); ++i) {
+      const Point2 q = sample_disk_concentric(uv[i].x, uv[i].y);
+      out[i] = SurfacePoint{};
+      out[i].patch = id;
+      out[i].position = Vec3(d.centre) + f.to_world({q.x * d.radius, q.y * d.radius, 0.0});
+      out[i].normal = p.normal;
+    }
+    return;
   }
-  // Pick a triangle in proportion to its area, reusing u1 within it.
+  // Pick a triangle in proportion to its area, reusing u1 within it: a search in the running sums.
+  constexpr std::uint32_t small = 64;
+  double sums_small[small];
+  std::vector<double> sums_large;
+  double* sums = sums_small;
+  if (p.count > small) {
+    sums_large.resize(p.count);
+    sums = sums_large.data();
+  }
   double total = 0;
-  for (std::uint32_t t = p.first; t < p.first + p.count; ++t) total += m_triangle_areas[t];
-  double target = u1 * total;
-  std::uint32_t t = p.first;
-  for (; t + 1 < p.first + p.count; ++t) {
-    if (target < m_triangle_areas[t]) break;
-    target -= m_triangle_areas[t];
+  for (std::uint32_t t = 0; t < p.count; ++t) sums[t] = total += m_triangle_areas[p.first + t];
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    const double target = uv[i].x * total;
+    const std::uint32_t k = std::min<std::uint32_t>(p.count - 1, std::uint32_t(std::upper_bound(sums, sums + p.count, target) - sums));
+    const std::uint32_t t = p.first + k;
+    const double at = m_triangle_areas[t];
+    const double below = k > 0 ? sums[k - 1] : 0.0;
+    const double v1 = at > 0 ? std::clamp((target - below) / at, 0.0, std::nextafter(1.0, 0.0)) : 0.0;
+    const auto [b0, b1] = sample_triangle(v1, uv[i].y);
+    const auto& tri = m_triangles[t];
+    const Vec3 a(m_vertices[tri.v[0]]), b(m_vertices[tri.v[1]]), c(m_vertices[tri.v[2]]);
+    SurfacePoint& sp = out[i];
+    sp = SurfacePoint{};
+    sp.patch = id;
+    sp.position = a * b0 + b * b1 + c * (1.0 - b0 - b1);
+    sp.normal = Vec3(m_triangle_normals[t]);
+    sp.triangle = t;
   }
-  const double at = m_triangle_areas[t];
-  const double v1 = at > 0 ? std::clamp(target / at, 0.0, std::nextafter(1.0, 0.0)) : 0.0;
-  const auto [b0, b1] = sample_triangle(v1, u2);
-  const auto& tri = m_triangles[t];
-  const Vec3 a(m_vertices[tri.v[0]]), b(m_vertices[tri.v[1]]), c(m_vertices[tri.v[2]]);
-  sp.position = a * b0 + b * b1 + c * (1.0 - b0 - b1);
-  sp.normal = Vec3(m_triangle_normals[t]);
-  sp.triangle = t;
-  return sp;
 }
 
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Vec3> loop, const Vec3& normal) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <sylva/core/sampling.hpp>
 #include <sylva/core/vec.hpp>
 #include <sylva/scene/patch.hpp>
 #include <sylva/scene/tile.hpp>
@@ -80,6 +81,9 @@ class Scene {
   // A point on the patch for (u1, u2) uniform in [0,1)^2: uniform in area, so stratified (u1, u2)
   // give stratified points.
   SurfacePoint sample_point(PatchId id, double u1, double u2) const;
+  // The same mapping for many (u1, u2) on one patch, out[i] for uv[i]; the patch's triangle areas are
+  // summed once, so this is the cheap way to put many samples on one multi-triangle patch.
+  void sample_points(PatchId id, std::span<const Point2> uv, std::span<SurfacePoint> out) const;
 
   // Area of a polygon loop (m^2), 0 for a degenerate one; Newell's method.
   static double polygon_area(std::span<const Vec3> loop);

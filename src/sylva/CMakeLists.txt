@@ -7,10 +7,11 @@ add_subdirectory(sensors)
 add_subdirectory(photon)
 add_subdirectory(lsystem)
 add_subdirectory(plants)
+add_subdirectory(crowns)
 add_subdirectory(models)
 add_subdirectory(experiment)
 
 add_library(sylva INTERFACE)
 target_link_libraries(sylva INTERFACE
-  sylva::core sylva::scene sylva::raycast sylva::radiosity sylva::sensors sylva::photon sylva::lsystem sylva::plants sylva::models sylva::experiment)
+  sylva::core sylva::scene sylva::raycast sylva::radiosity sylva::sensors sylva::photon sylva::lsystem sylva::plants sylva::crowns sylva::models sylva::experiment)
 add_library(sylva::sylva ALIAS sylva)

@@ -1,0 +1,135 @@
+#include <sylva/crowns/porous_caster.hpp>
+
+#include <array>
+#include <bit>
+#include <cmath>
+
+#include <sylva/core/error.hpp>
+#include <sylva/core/rng.hpp>
+
+namespace sylva {
+namespace {
+
+std::uint64_t hash_ray(std::uint64_t seed, const Ray& r) {
+  std::uint64_t h = mix64(seed ^ 0x706f726f7573ULL);
+  for (double v : {r.origin.x, r.origin.y, r.origin.z, r.direction.x, r.direction.y, r.direction.z})
+    h = mix64(h ^ std::bit_cast<std::uint64_t>(v));
+  return h;
+}
+
+double uniform(std::uint64_t h, std::uint32_t k) {
+  return double(mix64(h + 0x9e3779b97f4a7c15ULL * (k + 1)) >> 11) * 0x1.0p-53;
+}
+
+// The crowns a ray has entered through a gap and must leave freely; a few at a time.
+struct Grants {
+  std::array<std::uint32_t, 8> crown{};
+  int n = 0;
+  void add(std::uint32_t c) {
+    if (n < int(crown.size())) crown[n++] = c;
+  }
+  bool take(std::uint32_t c) {
+    for (int i = 0; i < n; ++i)
+      if (crown[i] == c) {
+        crown[i] = crown[--n];
+        return true;
+      }
+    return false;
+  }
+};
+
+class PorousCaster final : public RayCaster {
+ public:
+  PorousCaster(std::unique_ptr<RayCaster> base, const Scene& scene, std::shared_ptr<const CrownSet> crowns,
+               std::uint64_t seed)
+      : m_base(std::move(base)), m_scene(scene), m_crowns(std::move(crowns)), m_seed(seed), m_tile(scene.tile()) {
+    SYLVA_CHECK(m_base && m_crowns, "porous caster without a base caster or crowns");
+  }
+
+  const RayCasterOptions& options() const override { return m_base->options(); }
+  std::size_t primitive_count() const override { return m_base->primitive_count(); }
+
+  Hit intersect(const Ray& ray) const override { return walk(ray, hash_ray(m_seed, ray), 0); }
+
+  bool occluded(const Ray& ray) const override {
+    const std::uint64_t h = hash_ray(m_seed, ray);
+    std::uint32_t k = 0;
+    if (ray.exclude_patch != no_patch) {
+      if (const auto c = m_crowns->crown_of_facet(ray.exclude_patch)) {
+        const Crown& crown = m_crowns->crowns()[*c];
+        if (dot(ray.direction, m_scene.patch(ray.exclude_patch).normal) <= 0) return true;  // the inner side
+        const Vec3 x = local(ray.origin, crown);
+        const double s = crown.envelope.exit_distance(x, -ray.direction);
+        if (uniform(h, k++) < crown.gap(ray.direction, s)) return true;  // the light passes this point
+      }
+    }
+    if (!m_base->occluded(ray)) return false;
+    return walk(ray, h, k).hit();
+  }
+
+ private:
+  // The image of a point of the tile nearest to the crown (crowns may cross the tile's walls).
+  Vec3 local(const Vec3& p, const Crown& c) const {
+    const Vec3& o = c.envelope.shape().centre;
+    const double sx = m_tile.size_x(), sy = m_tile.size_y();
+    return {p.x - std::round((p.x - o.x) / sx) * sx, p.y - std::round((p.y - o.y) / sy) * sy, p.z};
+  }
+
+  Hit walk(const Ray& ray, std::uint64_t h, std::uint32_t k) const {
+    Ray r = ray;
+    const Vec3& d = ray.direction;
+    double travelled = 0;
+    std::uint32_t wraps = 0;
+    Grants grants;
+    for (;; ++k) {
+      Hit hit = m_base->intersect(r);
+      const auto c = hit.hit() ? m_crowns->crown_of_facet(hit.patch) : std::nullopt;
+      bool pass = false;
+      if (c) {
+        const Crown& crown = m_crowns->crowns()[*c];
+        const Vec3 x = local(hit.point, crown);
+        if (hit.side == Side::front) {
+          const double s = crown.envelope.exit_distance(x, d);
+          pass = uniform(h, k) < crown.gap(d, s);
+          if (pass) grants.add(*c);
+        } else if (grants.take(*c)) {
+          pass = true;
+        } else {
+          const double s = std::min(crown.envelope.exit_distance(x, -d), travelled + hit.distance);
+          pass = uniform(h, k) < crown.gap(d, s);
+        }
+      }
+      if (!pass || k > 100000) {
+        hit.distance += travelled;
+        hit.wraps += wraps;
+        return hit;
+      }
+      travelled += hit.distance;
+      wraps += hit.wraps;
+      const double tmax = ray.tmax - travelled;
+      r = Ray::leaving(hit.surface_point(), d);
+      r.tmax = tmax;
+      if (!(tmax > 0)) {
+        Hit none;
+        none.distance = travelled;
+        none.wraps = wraps;
+        return none;
+      }
+    }
+  }
+
+  std::unique_ptr<RayCaster> m_base;
+  const Scene& m_scene;
+  std::shared_ptr<const CrownSet> m_crowns;
+  std::uint64_t m_seed;
+  Tile m_tile;
+};
+
+}  // namespace
+
+std::unique_ptr<RayCaster> make_porous_caster(std::unique_ptr<RayCaster> base, const Scene& scene,
+                                              std::shared_ptr<const CrownSet> crowns, std::uint64_t seed) {
+  return std::make_unique<PorousCaster>(std::move(base), scene, std::move(crowns), seed);
+}
+
+}  // namespace sylva

@@ -1,0 +1,189 @@
+// Porous simplified crowns (crowns/porous_caster.hpp): the gap fraction that ray casting gives through a
+// crown against Beer's law over the crown's chords, and the energy budget of scenes of porous crowns.
+// Tolerances from the sample counts: n Bernoulli trials of probabilities p_i have a count of mean sum p_i
+// and variance sum p_i (1 - p_i); the tests allow 4 standard deviations.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <sylva/core/angles.hpp>
+#include <sylva/core/progress.hpp>
+#include <sylva/crowns/crown.hpp>
+#include <sylva/crowns/porous_caster.hpp>
+#include <sylva/radiosity/solver.hpp>
+#include <sylva/scene/ground.hpp>
+
+using namespace sylva;
+
+namespace {
+const bool quiet = (Progress::set_default_mode(ProgressMode::Quiet), true);
+
+struct OneCrown {
+  Scene scene{Tile::centred(20, 20)};
+  std::shared_ptr<CrownSet> set = std::make_shared<CrownSet>();
+  std::unique_ptr<RayCaster> caster;
+  OneCrown(double leaf_area, const char* lad = "spherical") {
+    CrownSpec s;
+    s.leaf_area = leaf_area;
+    s.trunk_radius = 0;
+    s.rings = 12;
+    s.segments = 24;
+    s.lad = LeafAngleDistribution::named(lad);
+    set->add(scene, s);
+    caster = make_porous_caster(make_ray_caster(scene, {.periodic = false}), scene, set, 11);
+  }
+  const Crown& crown() const { return set->crowns()[0]; }
+};
+
+// Parallel rays along -d over a square grid covering the crown's projection.
+template <typename Fn>
+void rays_through(const Crown& c, const Vec3& d, int n, Fn&& fn) {
+  const Frame f = Frame::from_normal(d);
+  const Vec3 o = c.envelope.shape().centre;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = -2.5 + 5.0 * (i + 0.5) / n, v = -2.5 + 5.0 * (j + 0.5) / n;
+      Ray r;
+      r.origin = o + d * 10.0 + f.s * u + f.t * v;
+      r.direction = -d;
+      fn(r, c.envelope.chord(r.origin, d));
+    }
+}
+}  // namespace
+
+TEST(PorousCrown, GapFractionIsBeersLawOverTheChords) {
+  for (const char* lad : {"spherical", "erectophile"})
+    for (double favd : {0.3, 1.5}) {
+      OneCrown one(1.0, lad);
+      const double leaf_area = favd * one.crown().envelope.volume();
+      OneCrown st(leaf_area, lad);
+      for (double zen : {0.0, 45.0, 80.0}) {
+        const Vec3 d = direction_from_angles(radians(zen), radians(30));
+        double expected = 0, variance = 0;
+        int passed = 0, crossing = 0, occluded_mismatch = 0;
+        rays_through(st.crown(), d, 200, [&](const Ray& r, double s) {
+          if (s <= 0) return;
+          ++crossing;
+          const double p = std::exp(-st.crown().g(d) * st.crown().favd * s);
+          expected += p;
+          variance += p * (1 - p);
+          const bool through = !st.caster->intersect(r).hit();
+          passed += through;
+          occluded_mismatch += st.caster->occluded(r) == through;  // the same trials both ways
+        });
+        ASSERT_GT(crossing, 8000);
+        EXPECT_NEAR(passed, expected, 4 * std::sqrt(variance) + 1) << lad << " favd " << favd << " zenith " << zen;
+        EXPECT_EQ(occluded_mismatch, 0);
+      }
+    }
+}
+
+TEST(PorousCrown, OneChordRepeated) {
+  OneCrown st(15.0);
+  const Crown& c = st.crown();
+  const Vec3 d = direction_from_angles(radians(60), radians(200));
+  const Vec3 o = c.envelope.shape().centre + Vec3{0.3, -0.2, 0.4};
+  const double s = c.envelope.chord(o, d), p = c.gap(d, s);
+  ASSERT_GT(s, 1.0);
+  const int n = 40000;
+  int passed = 0;
+  for (int k = 0; k < n; ++k) {
+    Ray r;
+    r.origin = o + d * (10.0 + 1e-4 * k);  // a different origin along the line: an independent trial
+    r.direction = -d;
+    passed += !st.caster->intersect(r).hit();
+  }
+  EXPECT_NEAR(double(passed) / n, p, 4 * std::sqrt(p * (1 - p) / n));
+  EXPECT_NEAR(p, std::exp(-0.5 * c.favd * s), 1e-3);
+}
+
+TEST(PorousCrown, LightFromInsideLeavesWithTheGapOfItsPath) {
+  // Rays leaving the inner side of a facet cross the crown to the far side: they pass with the gap of
+  // the path inside, and stop on the far facet's inner side otherwise.
+  OneCrown st(10.0);
+  const Crown& c = st.crown();
+  const PatchId top = c.first_facet;  // a facet of the top cap
+  const SurfacePoint sp = st.scene.sample_point(top, 0.3, 0.3);
+  const Vec3 d{0.05, 0.02, -1.0};
+  const Vec3 dir = normalize(d);
+  const double s = c.envelope.exit_distance(sp.position, dir);
+  const double p = c.gap(dir, s);
+  const int n = 20000;
+  int passed = 0, far_inner = 0;
+  for (int k = 0; k < n; ++k) {
+    SurfacePoint q = sp;
+    q.position = sp.position + Vec3{1e-7 * (k % 200), 1e-7 * (k / 200), 0};
+    const Hit h = st.caster->intersect(Ray::leaving(q, dir));
+    if (!h.hit()) ++passed;
+    else far_inner += h.side == Side::back && st.set->crown_of_facet(h.patch) == 0u;
+  }
+  EXPECT_NEAR(double(passed) / n, p, 4 * std::sqrt(p * (1 - p) / n) + 1e-3);
+  EXPECT_EQ(passed + far_inner, n);
+}
+
+TEST(PorousCrown, DirectLightOnAFacetIsWhatItIntercepts) {
+  // The shadow query from a facet toward the sun succeeds with 1 - P along the sun's chord from there
+  // (the light the facet intercepts), and never from a facet's inner side.
+  OneCrown st(20.0);
+  const Crown& c = st.crown();
+  const Vec3 sun = direction_from_angles(radians(30), radians(180));
+  int checked = 0;
+  for (PatchId f = c.first_facet; f < c.end_facet; f += 7) {
+    const SurfacePoint sp = st.scene.sample_point(f, 0.4, 0.6);
+    const bool outer = dot(sp.normal, sun) > 0;
+    const double a = outer ? 1 - c.gap(sun, c.envelope.exit_distance(sp.position, -sun)) : 0.0;
+    const int n = 4000;
+    int lit = 0;
+    for (int k = 0; k < n; ++k) {
+      SurfacePoint q = sp;
+      q.position.z += 1e-9 * k;
+      lit += !st.caster->occluded(Ray::leaving(q, sun));
+    }
+    EXPECT_NEAR(double(lit) / n, a, 4 * std::sqrt(a * (1 - a) / n) + 2e-3) << f;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(PorousCrown, EnergyClosesAndTheSunIsCountedOnce) {
+  // A periodic stand of porous crowns over soil: absorbed + reflected = incident to round-off, and the
+  // sun the patches receive equals the sun that falls on the tile (light intercepted by a facet does not
+  // also reach the ground, nor light passed through a crown its far side).
+  for (double lai : {0.3, 3.0}) {
+    Scene scene(Tile::centred(8, 8));
+    auto set = std::make_shared<CrownSet>();
+    for (const Vec3& p : {Vec3{-2, -2, 0}, Vec3{2, -1.5, 0}, Vec3{-1.5, 2, 0}, Vec3{1.8, 2.2, 0}}) {
+      CrownSpec s;
+      s.base = p;
+      s.height = 6;
+      s.crown_base = 2;
+      s.horizontal_radius = 1.3;
+      s.leaf_area = lai * 64 / 4;
+      set->add(scene, s);
+    }
+    add_ground(scene, scene.add_component("soil"), 0.25, 0.0);
+    OpticalTable t(BandSet({{"red", 671, {}}, {"nir", 867, {}}}));
+    t.add(ComponentOptics::two_sided("leaf", BandValues({0.07, 0.51}), BandValues({0.03, 0.43})));
+    t.add(ComponentOptics::opaque("bark", BandValues({0.2, 0.5})));
+    t.add(ComponentOptics::ground("soil", BandValues({0.19, 0.56})));
+    Illumination l;
+    l.sun_zenith_deg = 40;
+    const auto caster = make_porous_caster(make_ray_caster(scene), scene, set, 5);
+    RadiosityOptions o;
+    o.sun_samples = 64;
+    RadiositySolver solver(scene, *caster, o);
+    const RadiositySolution r = solver.solve(t, l);
+    for (std::size_t b = 0; b < 2; ++b) {
+      EXPECT_NEAR(r.energy.closure(b) / r.energy.incident[b], 0.0, 1e-9);
+      EXPECT_NEAR(r.energy.incident[b] / r.energy.nominal_incident[b], 1.0, 0.01) << "lai " << lai;
+      double absorbed = 0;
+      for (const auto& a : r.energy.absorbed) absorbed += a[b];
+      // What the last order left unfollowed is below the solver's tolerance.
+      EXPECT_NEAR((absorbed + r.energy.reflected[b]) / r.energy.incident[b], 1.0, 1e-5);
+      std::printf("lai %.1f band %zu: incident / nominal %.5f, albedo %.4f\n", lai, b,
+                  r.energy.incident[b] / r.energy.nominal_incident[b], r.energy.albedo(b));
+    }
+  }
+}

@@ -1,12 +1,17 @@
 // The radiosity solver on the study's 4 m aspen + grass scene at default quality: time of each stage,
-// peak memory, and the form-factor ray rate against a bare Embree loop over the same scene and a ray set
-// of the same kind (cosine-weighted from points on the patches), in one run and one thread.
+// peak memory, and the form-factor ray rate against bare Embree loops over the same scene, in one run
+// and one thread. The bare loops trace rays of the solver's kind (cosine-weighted from stratified points,
+// side after side, 64 per side) in two ways: alone in space (rays stop at the scene's edge) and through
+// the periodic tile (the tile's triangles plus copies of those crossing its walls, each ray cast one
+// tile at a time, as any periodic Embree code must). The same rays go through our caster as well.
 // Results: docs/performance.md.
 
 #include <embree3/rtcore.h>
 #include <sys/resource.h>
 
 #include <chrono>
+#include <ctime>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -17,67 +22,181 @@
 using namespace sylva;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// CPU seconds of this process: with one thread, a rate that other programs on the machine do not skew.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+struct BareScene {
+  RTCDevice device = rtcNewDevice(nullptr);
+  RTCScene scene = rtcNewScene(device);
+  ~BareScene() {
+    rtcReleaseScene(scene);
+    rtcReleaseDevice(device);
+  }
+};
+
+// The scene's triangles, and with `periodic` a copy of each wall-crossing triangle shifted into the tile.
+void build(BareScene& b, const Scene& s, bool periodic) {
+  std::vector<Vec3f> v;
+  const Tile& t = s.tile();
+  for (const Triangle& tri : s.triangles()) {
+    Vec3f lo = s.vertices()[tri.v[0]], hi = lo;
+    for (int k = 1; k < 3; ++k) {
+      const Vec3f& p = s.vertices()[tri.v[k]];
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), lo.z};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), hi.z};
+    }
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -1; i <= 1; ++i) {
+        if ((i || j) && !periodic) continue;
+        const float ox = float(i * t.size_x()), oy = float(j * t.size_y());
+        if (lo.x + ox > t.x1 || hi.x + ox < t.x0 || lo.y + oy > t.y1 || hi.y + oy < t.y0) continue;
+        for (int k = 0; k < 3; ++k) {
+          const Vec3f& p = s.vertices()[tri.v[k]];
+          v.push_back({p.x + ox, p.y + oy, p.z});
+        }
+      }
+  }
+  RTCGeometry g = rtcNewGeometry(b.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, v.size()));
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, v.size() / 3));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    vb[3 * i] = v[i].x;
+    vb[3 * i + 1] = v[i].y;
+    vb[3 * i + 2] = v[i].z;
+    ib[i] = unsigned(i);
+  }
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(b.scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(b.scene);
+}
+
+struct BareRay {
+  Vec3 o, d;
+};
+
+// One ray through the periodic tile with bare Embree: a query per tile column until a hit or the top.
+bool trace_periodic(RTCScene sc, const Tile& t, double zlo, double zhi, Vec3 o, const Vec3& d) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  o = t.wrap(o);
+  for (int wraps = 0; wraps < 1000; ++wraps) {
+    const double inf = INFINITY;
+    const double tx = d.x > 0 ? (t.x1 - o.x) / d.x : (d.x < 0 ? (t.x0 - o.x) / d.x : inf);
+    const double ty = d.y > 0 ? (t.y1 - o.y) / d.y : (d.y < 0 ? (t.y0 - o.y) / d.y : inf);
+    const double tz = d.z > 0 ? (zhi - o.z) / d.z : (d.z < 0 ? (zlo - o.z) / d.z : inf);
+    const double texit = std::max(0.0, std::min({tx, ty, tz}));
+    RTCRayHit rh;
+    rh.ray = {float(o.x), float(o.y), float(o.z), 0.0f, float(d.x), float(d.y), float(d.z), 0.0f, float(texit), ~0u, 0, 0};
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(sc, &ctx, &rh);
+    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) return true;
+    if (texit == tz) return false;
+    o = o + d * texit;
+    if (texit == tx) o.x = d.x > 0 ? t.x0 : t.x1;
+    if (texit == ty) o.y = d.y > 0 ? t.y0 : t.y1;
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   Progress::set_default_mode(ProgressMode::Quiet);
   set_thread_count(1);
   const std::filesystem::path file = argc > 1 ? argv[1] : std::filesystem::path(SYLVA_SOURCE_DIR) / "examples/paper-aspen-grass.yaml";
   auto t0 = Clock::now();
   Experiment x = load_experiment(file);
-  const double t_scene = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double t_scene = seconds_since(t0);
   const Scene& s = x.scene;
   const auto rc = make_ray_caster(s);
   RadiositySolver solver(s, *rc, x.radiosity);
   const RadiositySolution r = solver.solve(x.optics, x.light);
-  const double ff_rate = r.form_factor_rays / r.seconds_form_factors;
+  // The form factors again, alone, timed in CPU seconds.
+  const std::vector<std::uint8_t> emits(2 * s.patch_count(), 1);
+  double c0 = cpu_seconds();
+  const FormFactors ff = FormFactors::build(s, *rc, x.radiosity.form_factors, emits);
+  const double ff_rate = double(ff.total_rays()) / (cpu_seconds() - c0);
 
-  // Bare Embree: the same triangles, rays from uniform patch points in cosine directions, no periodicity.
-  RTCDevice dev = rtcNewDevice(nullptr);
-  RTCScene es = rtcNewScene(dev);
-  RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, s.vertices().size()));
-  for (std::size_t i = 0; i < s.vertices().size(); ++i) {
-    vb[3 * i] = s.vertices()[i].x;
-    vb[3 * i + 1] = s.vertices()[i].y;
-    vb[3 * i + 2] = s.vertices()[i].z;
+  // Rays of the solver's kind: 64 per side, stratified points and cosine directions, sides in order.
+  constexpr int per_side = 64;
+  const std::size_t sides = std::min<std::size_t>(2 * s.patch_count(), 40'000);
+  std::vector<BareRay> bare;
+  std::vector<Ray> ours;
+  bare.reserve(sides * per_side);
+  ours.reserve(sides * per_side);
+  std::vector<Point2> pts(per_side), dirs(per_side);
+  std::vector<SurfacePoint> points(per_side);
+  for (std::size_t side = 0; side < sides; ++side) {
+    Rng rng = Rng::for_task(7, side);
+    stratified_2d(rng, 8, 8, pts);
+    stratified_2d(rng, 8, 8, dirs);
+    s.sample_points(PatchId(side / 2), pts, points);
+    for (int k = 0; k < per_side; ++k) {
+      const Vec3 n = (side & 1) ? -points[k].normal : points[k].normal;
+      const Vec3 d = Frame::from_normal(n).to_world(sample_cosine_hemisphere(dirs[k].x, dirs[k].y));
+      bare.push_back({points[k].position + n * 1e-4, d});
+      ours.push_back(Ray::leaving(points[k], d));
+    }
   }
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, s.triangles().size()));
-  for (std::size_t i = 0; i < s.triangles().size(); ++i)
-    for (int k = 0; k < 3; ++k) ib[3 * i + k] = s.triangles()[i].v[k];
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(es, g);
-  rtcReleaseGeometry(g);
-  rtcCommitScene(es);
-  Rng rng(7, 0);
-  const std::size_t n = 2'000'000;
-  std::vector<RTCRayHit> rays(n);
-  for (auto& rh : rays) {
-    const PatchId p = PatchId(rng.uniform_int(std::uint32_t(s.patch_count())));
-    const SurfacePoint sp = s.sample_point(p, rng.uniform(), rng.uniform());
-    const Vec3 nrm = rng.uniform() < 0.5 ? sp.normal : -sp.normal;
-    const Vec3 d = Frame::from_normal(nrm).to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
-    const Vec3 o = sp.position + nrm * 1e-4;
-    rh.ray = {float(o.x), float(o.y), float(o.z), 0.0f, float(d.x), float(d.y), float(d.z), 0.0f, INFINITY, ~0u, 0, 0};
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  const std::size_t n = bare.size();
+
+  const Bounds bb = s.bounds();
+  const double eps = 1e-5 * std::max({bb.hi.x - bb.lo.x, bb.hi.y - bb.lo.y, bb.hi.z - bb.lo.z, 1.0});
+  std::size_t hits_alone = 0, hits_periodic = 0;
+  double bare_alone = 0, bare_periodic = 0;
+  {
+    BareScene b;
+    build(b, s, false);
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    c0 = cpu_seconds();
+    for (const BareRay& br : bare) {
+      RTCRayHit rh;
+      rh.ray = {float(br.o.x), float(br.o.y), float(br.o.z), 0.0f, float(br.d.x), float(br.d.y), float(br.d.z), 0.0f, INFINITY, ~0u, 0, 0};
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(b.scene, &ctx, &rh);
+      hits_alone += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    }
+    bare_alone = n / (cpu_seconds() - c0);
   }
-  t0 = Clock::now();
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  std::size_t hits = 0;
-  for (auto& rh : rays) {
-    rtcIntersect1(es, &ctx, &rh);
-    hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+  {
+    BareScene b;
+    build(b, s, true);
+    c0 = cpu_seconds();
+    for (const BareRay& br : bare) hits_periodic += trace_periodic(b.scene, s.tile(), bb.lo.z - eps, bb.hi.z + eps, br.o, br.d);
+    bare_periodic = n / (cpu_seconds() - c0);
   }
-  const double bare_rate = n / std::chrono::duration<double>(Clock::now() - t0).count();
-  rtcReleaseScene(es);
-  rtcReleaseDevice(dev);
+  auto rate_of = [&](const RayCaster& c, std::size_t& hit_count) {
+    hit_count = 0;
+    const double t = cpu_seconds();
+    for (const Ray& ray : ours) hit_count += c.intersect(ray).hit();
+    return n / (cpu_seconds() - t);
+  };
+  std::size_t ours_alone_hits = 0, ours_periodic_hits = 0;
+  const double ours_alone = rate_of(*make_ray_caster(s, {.periodic = false}), ours_alone_hits);
+  const double ours_periodic = rate_of(*rc, ours_periodic_hits);
 
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   std::printf("scene %s: %zu patches, %zu triangles (built in %.2f s)\n", file.filename().c_str(), s.patch_count(), s.triangles().size(), t_scene);
   std::printf("form factors: %.3g rays in %.2f s, sunlit %.2f s, iteration %.2f s (%d orders), hit lists %.1f MB\n",
               double(r.form_factor_rays), r.seconds_form_factors, r.seconds_sun, r.seconds_iteration, r.iterations, r.form_factor_bytes / 1e6);
-  std::printf("ray rate, one thread: solver %.3g rays/s, bare Embree %.3g rays/s (%.0f%% hit): ratio %.2f\n", ff_rate, bare_rate,
-              100.0 * hits / n, ff_rate / bare_rate);
+  std::printf("%zu rays of the solver's kind, one thread (rays per CPU second):\n", n);
+  std::printf("  alone in space:    bare Embree %.3g (%.0f%% hit), our caster %.3g: ratio %.2f\n", bare_alone, 100.0 * hits_alone / n,
+              ours_alone, ours_alone / bare_alone);
+  std::printf("  periodic tile:     bare Embree %.3g (%.0f%% hit), our caster %.3g (%.0f%% hit): ratio %.2f\n", bare_periodic,
+              100.0 * hits_periodic / n, ours_periodic, 100.0 * ours_periodic_hits / n, ours_periodic / bare_periodic);
+  std::printf("  form factors (all %.3g rays, with sampling and hit lists) %.3g: ratio %.2f to bare periodic, %.2f to bare alone in space\n", double(ff.total_rays()), ff_rate,
+              ff_rate / bare_periodic, ff_rate / bare_alone);
   std::printf("peak memory %.0f MB\n", ru.ru_maxrss / 1024.0);
   return 0;
 }

@@ -7,6 +7,12 @@ endif()
 
 option(SYLVA_BUILD_TESTS "Build the unit and verification tests" ON)
 option(SYLVA_BUILD_BENCH "Build the benchmarks" ON)
+include(python/detect.cmake)
+option(SYLVA_BUILD_PYTHON "Build the Python module (python/)" ${SYLVA_PYTHON_AVAILABLE})
+if(SYLVA_BUILD_PYTHON)
+  # The module is a shared object that links the static libraries.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -42,4 +48,8 @@ endif()
 if(SYLVA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(SYLVA_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

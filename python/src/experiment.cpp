@@ -1,0 +1,331 @@
+// Experiments: loading and parsing them (from a file, YAML text or a dict), running them, sweeps, and
+// their results as numpy arrays: BRF with its coordinates and standard errors, view fractions, the
+// energy budget, and per-patch irradiance, sunlit fraction and absorbed flux.
+
+#include <memory>
+
+#include <sylva/core/parallel.hpp>
+#include <sylva/core/progress.hpp>
+#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/sweep.hpp>
+#include <sylva/version_info.hpp>
+
+#include "bindings.hpp"
+
+namespace sylva::python {
+namespace {
+
+using ExperimentPtr = std::shared_ptr<Experiment>;
+
+// A run together with the experiment it ran (its scene, bands and optics give the results meaning).
+struct Run {
+  ExperimentPtr experiment;
+  RunResult result;
+};
+
+const char* solver_name(SolverKind k) {
+  return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
+}
+
+std::vector<std::string> band_names(const BandSet& bands) {
+  std::vector<std::string> v;
+  for (const Band& b : bands) v.push_back(b.name);
+  return v;
+}
+
+std::vector<double> band_wavelengths(const BandSet& bands) {
+  std::vector<double> v;
+  for (const Band& b : bands) v.push_back(b.centre_nm);
+  return v;
+}
+
+py::array_t<double> views_vza(const std::vector<ViewDirection>& views) {
+  std::vector<double> v;
+  for (const auto& d : views) v.push_back(d.vza_deg);
+  return to_array<double>(v);
+}
+
+py::array_t<double> views_vaa(const std::vector<ViewDirection>& views) {
+  std::vector<double> v;
+  for (const auto& d : views) v.push_back(d.vaa_deg);
+  return to_array<double>(v);
+}
+
+// BRF per band and view, (bands, views) arrays, with its coordinates and the view fractions.
+py::dict brf_dict(const BandSet& bands, const std::vector<BrfView>& brf) {
+  const auto nb = py::ssize_t(bands.size()), nv = py::ssize_t(brf.size());
+  py::dict d;
+  d["band"] = band_names(bands);
+  d["wavelength_nm"] = to_array<double>(band_wavelengths(bands));
+  std::vector<ViewDirection> views;
+  for (const BrfView& v : brf) views.push_back(v.view);
+  d["vza_deg"] = views_vza(views);
+  d["vaa_deg"] = views_vaa(views);
+  const auto field = [&](double BrfBand::*member) {
+    auto a = new_array<double>({nb, nv});
+    for (py::ssize_t b = 0; b < nb; ++b)
+      for (py::ssize_t v = 0; v < nv; ++v) a.mutable_data()[b * nv + v] = brf[std::size_t(v)].bands[std::size_t(b)].*member;
+    return a;
+  };
+  d["brf"] = field(&BrfBand::brf);
+  d["standard_error"] = field(&BrfBand::standard_error);
+  d["single_leaf"] = field(&BrfBand::single_leaf);
+  d["single_soil"] = field(&BrfBand::single_soil);
+  d["multiple"] = field(&BrfBand::multiple);
+  const auto fraction = [&](double ViewFractions::*member) {
+    std::vector<double> f;
+    for (const BrfView& v : brf) f.push_back(v.fractions.*member);
+    return to_array<double>(f);
+  };
+  py::dict fr;
+  fr["sunlit_leaf"] = fraction(&ViewFractions::sunlit_leaf);
+  fr["shaded_leaf"] = fraction(&ViewFractions::shaded_leaf);
+  fr["sunlit_soil"] = fraction(&ViewFractions::sunlit_soil);
+  fr["shaded_soil"] = fraction(&ViewFractions::shaded_soil);
+  fr["other"] = fraction(&ViewFractions::other);
+  d["fractions"] = fr;
+  return d;
+}
+
+py::dict energy_dict(const BandSet& bands, const EnergyBudget& e) {
+  py::dict d;
+  d["band"] = band_names(bands);
+  d["components"] = e.components;
+  d["nominal_incident"] = to_array<double>(e.nominal_incident);
+  d["incident"] = to_array<double>(e.incident);
+  d["reflected"] = to_array<double>(e.reflected);
+  d["lost"] = to_array<double>(e.lost);
+  d["unconverged"] = to_array<double>(e.unconverged);
+  const auto nb = py::ssize_t(bands.size()), nc = py::ssize_t(e.components.size());
+  auto absorbed = new_array<double>({nc, nb});
+  auto fraction = new_array<double>({nc, nb});
+  for (py::ssize_t c = 0; c < nc; ++c)
+    for (py::ssize_t b = 0; b < nb; ++b) {
+      absorbed.mutable_data()[c * nb + b] = e.absorbed[std::size_t(c)][std::size_t(b)];
+      fraction.mutable_data()[c * nb + b] = e.absorbed_fraction(std::size_t(c), std::size_t(b));
+    }
+  d["absorbed"] = absorbed;
+  d["absorbed_fraction"] = fraction;
+  std::vector<double> albedo, closure;
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    albedo.push_back(e.albedo(b));
+    closure.push_back(e.closure(b));
+  }
+  d["albedo"] = to_array<double>(albedo);
+  d["closure"] = to_array<double>(closure);
+  return d;
+}
+
+// Per-patch results of a solution (radiosity or photon): both have H(), at() and absorbed().
+template <typename Solution>
+py::dict patch_dict(const Experiment& x, const Solution& sol, std::span<const float> sunlit) {
+  const Scene& scene = x.scene;
+  const auto optics = x.optics.resolve(scene);
+  const auto n = py::ssize_t(scene.patch_count()), nb = py::ssize_t(sol.bands.size());
+  auto h = new_array<double>({n, 2, nb});
+  auto absorbed = new_array<double>({n, nb});
+  for (py::ssize_t i = 0; i < n; ++i)
+    for (py::ssize_t b = 0; b < nb; ++b) {
+      const auto p = PatchId(i);
+      h.mutable_data()[(i * 2 + 0) * nb + b] = sol.H(p, Side::front, std::size_t(b));
+      h.mutable_data()[(i * 2 + 1) * nb + b] = sol.H(p, Side::back, std::size_t(b));
+      absorbed.mutable_data()[i * nb + b] = sol.absorbed(scene, optics, p, std::size_t(b));
+    }
+  py::dict d;
+  d["band"] = band_names(sol.bands);
+  d["irradiance"] = h;
+  d["absorbed"] = absorbed;
+  d["sunlit_fraction"] = to_array<double>(sunlit);
+  return d;
+}
+
+// Same layout as irradiance, (patches, 2, bands), from a (2 patch + side) * bands + band vector.
+py::array_t<double> per_side(const std::vector<double>& v, std::size_t patches, std::size_t bands) {
+  auto a = new_array<double>({py::ssize_t(patches), 2, py::ssize_t(bands)});
+  std::copy(v.begin(), v.begin() + std::ptrdiff_t(2 * patches * bands), a.mutable_data());
+  return a;
+}
+
+std::string text_of(py::handle source) {
+  return py::isinstance<py::str>(source) ? source.cast<std::string>() : to_yaml(source);
+}
+
+}  // namespace
+
+void bind_experiment(py::module_& m) {
+  m.attr("__version__") = SYLVA_VERSION_STRING;
+  m.attr("git_revision") = SYLVA_GIT_REVISION;
+
+  m.def("set_thread_count", &set_thread_count, py::arg("n"), "Worker threads of the library (0 = all cores).");
+  m.def("thread_count", &thread_count, "Worker threads the library uses.");
+  py::enum_<ProgressMode>(m, "ProgressMode", "How long work reports progress on stderr.")
+      .value("Auto", ProgressMode::Auto, "a live bar on a terminal, else a plain line every few seconds")
+      .value("Bar", ProgressMode::Bar)
+      .value("Lines", ProgressMode::Lines)
+      .value("Quiet", ProgressMode::Quiet, "nothing (the command line's --quiet)");
+  m.def("set_progress_mode", &Progress::set_default_mode, py::arg("mode"),
+        "Progress reporting of the library's long work (ProgressMode).");
+
+  py::class_<Experiment, ExperimentPtr>(
+      m, "Experiment",
+      "An experiment read and validated: scene, bands, optics, sun and sky, solver, sensor and views\n"
+      "(docs/experiment.md). Angles in degrees; azimuths clockwise from north (+y) toward east (+x);\n"
+      "signed view zenith: vza > 0 at the plane's azimuth (in the principal plane, the sun's side).")
+      .def_readonly("name", &Experiment::name, "The file's stem (or the name given to parse_experiment).")
+      .def_readonly("path", &Experiment::path)
+      .def_readonly("source", &Experiment::source, "The experiment's YAML text, as run.json keeps it.")
+      .def_readonly("seed", &Experiment::seed)
+      .def_property_readonly("band_names", [](const Experiment& x) { return band_names(x.bands); })
+      .def_property_readonly("wavelength_nm", [](const Experiment& x) { return to_array<double>(band_wavelengths(x.bands)); },
+                             "Centre wavelength of each band, nm.")
+      .def_property_readonly("sun_zenith_deg", [](const Experiment& x) { return x.light.sun_zenith_deg; }, "degrees")
+      .def_property_readonly("sun_azimuth_deg", [](const Experiment& x) { return x.light.sun_azimuth_deg; },
+                             "degrees, clockwise from north")
+      .def_property_readonly("diffuse_fraction", [](const Experiment& x) { return x.light.diffuse_fraction; },
+                             "E_sky / E_h; with a sky the BRF arrays are HDRF")
+      .def_property_readonly(
+          "horizontal_irradiance",
+          [](const Experiment& x) {
+            std::vector<double> v;
+            for (std::size_t b = 0; b < x.bands.size(); ++b) v.push_back(x.light.horizontal(b));
+            return to_array<double>(v);
+          },
+          "E_h per band, W/m^2 on a horizontal plane at the top of the canopy.")
+      .def_property_readonly("solver", [](const Experiment& x) { return solver_name(x.solver); },
+                             "'radiosity', 'photon' or 'both'")
+      .def_property_readonly("vza_deg", [](const Experiment& x) { return views_vza(x.views); },
+                             "Signed view zenith of each view, degrees.")
+      .def_property_readonly("vaa_deg", [](const Experiment& x) { return views_vaa(x.views); },
+                             "The sensor's azimuth of each view, degrees in [0, 360), clockwise from north.")
+      .def_readonly("view_layout", &Experiment::view_layout, "'plane' or 'hemisphere'")
+      .def_property_readonly(
+          "scene", [](const ExperimentPtr& x) { return std::shared_ptr<Scene>(x, &x->scene); },
+          "The experiment's scene (shares the experiment's lifetime; do not change it before running).")
+      .def_property_readonly("scene_notes", [](const Experiment& x) { return x.scene_report.lines; },
+                             "What the scene section built, as `sylva run` prints it.")
+      .def("__repr__", [](const Experiment& x) {
+        return "<sylva.Experiment '" + x.name + "': " + std::to_string(x.scene.patch_count()) + " patches, " +
+               std::to_string(x.bands.size()) + " bands, " + std::to_string(x.views.size()) + " views, solver " +
+               solver_name(x.solver) + ">";
+      });
+
+  m.def(
+      "load_experiment",
+      [](const std::filesystem::path& file) {
+        py::gil_scoped_release release;
+        return std::make_shared<Experiment>(load_experiment(file));
+      },
+      py::arg("file"),
+      "Reads and validates an experiment file (YAML, docs/experiment.md), building its scene.\n"
+      "Raises InputError naming file:line:column, the key and the value; IoError if unreadable.");
+  m.def(
+      "parse_experiment",
+      [](py::handle source, const std::string& name) {
+        const std::string text = text_of(source);
+        py::gil_scoped_release release;
+        auto x = std::make_shared<Experiment>(parse_experiment(text, name));
+        x->path = name;
+        x->name = std::filesystem::path(name).stem().string();
+        return x;
+      },
+      py::arg("source"), py::arg("name") = "<dict>",
+      "An experiment from a dict with the keys of an experiment file (or from YAML text), through the\n"
+      "same parser and checks as load_experiment. A dict becomes YAML text first (sylva.to_yaml shows\n"
+      "it); the lines and columns of messages refer to that text. `name` stands for the file in messages,\n"
+      "and relative paths inside (meshes) resolve against its folder.");
+
+  py::class_<Run>(m, "_Run", "A finished run (use sylva.run_experiment, which wraps it in RunResult).")
+      .def_readonly("experiment", &Run::experiment)
+      .def_property_readonly("solver", [](const Run& r) { return solver_name(r.experiment->solver); })
+      .def("brf", [](const Run& r) { return brf_dict(r.experiment->bands, r.result.brf); })
+      .def("energy", [](const Run& r) { return energy_dict(r.experiment->bands, r.result.radiosity.energy); })
+      .def("radiosity",
+           [](const Run& r) {
+             const RadiositySolution& s = r.result.radiosity;
+             py::dict d;
+             d["iterations"] = s.iterations;
+             d["converged"] = s.converged;
+             d["residual"] = to_array<double>(s.residual);
+             d["form_factor_rays"] = s.form_factor_rays;
+             d["sun_rays"] = s.sun_rays;
+             d["seconds_form_factors"] = s.seconds_form_factors;
+             d["seconds_sun"] = s.seconds_sun;
+             d["seconds_iteration"] = s.seconds_iteration;
+             return d;
+           })
+      .def("patches",
+           [](const Run& r) {
+             const Experiment& x = *r.experiment;
+             if (x.solver == SolverKind::photon) return patch_dict(x, *r.result.photon, r.result.photon->sunlit);
+             const RadiositySolution& s = r.result.radiosity;
+             py::dict d = patch_dict(x, s, s.direct.sunlit);
+             d["exitance"] = per_side(s.exitance, s.patch_count, s.bands.size());
+             d["direct_irradiance"] = per_side(s.direct_irradiance, s.patch_count, s.bands.size());
+             return d;
+           })
+      .def_property_readonly("has_photon", [](const Run& r) { return r.result.photon.has_value(); })
+      .def("photon_brf", [](const Run& r) { return brf_dict(r.experiment->bands, r.result.photon.value().brf); })
+      .def("photon_energy",
+           [](const Run& r) {
+             const PhotonSolution& p = r.result.photon.value();
+             py::dict d = energy_dict(r.experiment->bands, p.energy);
+             d["albedo_stderr"] = to_array<double>(p.albedo_stderr);
+             const auto nb = py::ssize_t(p.bands.size()), nc = py::ssize_t(p.absorbed_stderr.size());
+             auto a = new_array<double>({nc, nb});
+             for (py::ssize_t c = 0; c < nc; ++c)
+               for (py::ssize_t b = 0; b < nb; ++b) a.mutable_data()[c * nb + b] = p.absorbed_stderr[std::size_t(c)][std::size_t(b)];
+             d["absorbed_stderr"] = a;
+             d["photons"] = p.photons;
+             d["batches"] = p.batches;
+             d["seconds"] = p.seconds;
+             return d;
+           })
+      .def("photon_patches",
+           [](const Run& r) {
+             const PhotonSolution& p = r.result.photon.value();
+             return patch_dict(*r.experiment, p, p.sunlit);
+           })
+      .def_property_readonly("seconds_total", [](const Run& r) { return r.result.seconds_total; })
+      .def_property_readonly("seconds_scene", [](const Run& r) { return r.result.seconds_scene; })
+      .def_property_readonly("seconds_brf", [](const Run& r) { return r.result.seconds_brf; })
+      .def_property_readonly("files", [](const Run& r) { return r.result.files; });
+
+  m.def(
+      "_run_experiment",
+      [](ExperimentPtr x, const std::filesystem::path& out, bool force) {
+        py::gil_scoped_release release;
+        Run r{x, run_experiment(*x, {out, force})};
+        return r;
+      },
+      py::arg("experiment"), py::arg("out"), py::arg("force") = false);
+
+  m.def(
+      "run_sweep",
+      [](const std::filesystem::path& file, const std::filesystem::path& out, bool force) {
+        SweepResult r;
+        {
+          py::gil_scoped_release release;
+          r = run_sweep(file, {out, force});
+        }
+        py::dict d;
+        d["runs"] = r.runs;
+        d["scenes_built"] = r.scenes_built;
+        d["seconds_total"] = r.seconds_total;
+        d["files"] = r.files;
+        return d;
+      },
+      py::arg("file"), py::arg("out"), py::arg("force") = false,
+      "Runs every combination of an experiment file's `sweep:` section into the folder `out`, as\n"
+      "`sylva run` does for such a file (one brf.csv with a leading column per swept key). Returns a\n"
+      "dict: runs, scenes_built, seconds_total, files.");
+  m.def(
+      "read_sweep",
+      [](const std::filesystem::path& file) {
+        py::list axes;
+        for (const SweepAxis& a : read_sweep(file)) axes.append(py::make_tuple(a.key, a.values));
+        return axes;
+      },
+      py::arg("file"), "The axes of a file's sweep section as (key, values) pairs; empty if it has none.");
+}
+
+}  // namespace sylva::python

@@ -1,0 +1,162 @@
+"""sylva: the radiation regime of 3D vegetation canopies, from Python.
+
+The same library as the command line `sylva`: experiments (from files or dicts with the same keys),
+scenes, the radiosity and photon solvers, BRF results as numpy arrays, the GOMS model, L-system plants
+and mesh files. docs/python.md is the reference; docs/experiment.md lists the keys of experiment files.
+
+Conventions (docs/physics.md): frame x east, y north, z up, metres; angles in degrees; azimuths
+clockwise from north (+y) toward east (+x), as a compass reads; a direction (zenith, azimuth) points away
+from the scene toward the sun or the sensor; signed view zenith vza > 0 at the plane's azimuth (in the
+principal plane the sun's side, where the hotspot is). Irradiance in W/m^2, flux in W.
+
+Errors the library raises on purpose are sylva.Error: InputError (with file, line and column when
+known), IoError, LimitError, InternalError; str(e) is the library's message.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from collections.abc import Mapping
+from typing import Optional, Union
+
+import numpy as np
+
+from . import _sylva
+from ._sylva import (
+    Error,
+    InputError,
+    InternalError,
+    IoError,
+    LimitError,
+    Experiment,
+    GomsParameters,
+    GomsSweep,
+    ObjComponentSource,
+    ProgressMode,
+    Scene,
+    Tile,
+    __version__,
+    build_scene,
+    git_revision,
+    goms_terms,
+    load_experiment,
+    load_goms_file,
+    load_goms_string,
+    load_scene_file,
+    parse_experiment,
+    read_obj,
+    read_sweep,
+    run_sweep,
+    set_progress_mode,
+    set_thread_count,
+    thread_count,
+    to_yaml,
+    write_obj,
+    write_plot,
+    write_ply,
+    write_scene_picture,
+)
+from ._results import (
+    BrfTable,
+    EnergyBudget,
+    GomsProportions,
+    GomsSignatures,
+    GomsTable,
+    PatchResults,
+    PhotonResult,
+    RadiosityStatus,
+    RunResult,
+    ViewFractions,
+    _build,
+)
+
+lsystem = _sylva.lsystem
+sys.modules[__name__ + ".lsystem"] = lsystem
+
+ExperimentSource = Union[Experiment, Mapping, str, os.PathLike]
+
+
+def _experiment(source: ExperimentSource) -> Experiment:
+    if isinstance(source, Experiment):
+        return source
+    if isinstance(source, Mapping):
+        return parse_experiment(source)
+    return load_experiment(source)
+
+
+def run_experiment(experiment: ExperimentSource, out: Optional[Union[str, os.PathLike]] = None,
+                   force: bool = False) -> RunResult:
+    """Runs an experiment: scene, radiosity (or photon tracing), BRF sensor, as `sylva run` does.
+
+    experiment: an Experiment, a path to an experiment file, or a dict with the keys of one (read by
+    parse_experiment). out: the folder to write the run's files into (brf.csv, energy.csv, patches.csv,
+    scene.ply, plots, pictures, run.json: docs/experiment.md); None runs in a temporary folder that is
+    removed afterwards. An existing, non-empty `out` needs force=True (else InputError).
+    Returns a RunResult whose arrays hold what the files hold, at full precision. A file with a
+    `sweep:` section runs once as written here; run_sweep runs the sweep.
+    """
+    x = _experiment(experiment)
+    if out is not None:
+        return RunResult(_sylva._run_experiment(x, os.fspath(out), force), out)
+    with tempfile.TemporaryDirectory(prefix="sylva-run-") as tmp:
+        return RunResult(_sylva._run_experiment(x, tmp, False), None)
+
+
+def goms_proportions(parameters: Optional[GomsParameters], sun_zenith_deg, sun_azimuth_deg, view_zenith_deg,
+                     view_azimuth_deg) -> GomsProportions:
+    """GOMS area proportions (Li & Strahler 1992; docs/goms.md) for arrays of sun and view directions.
+
+    parameters: the stand (GomsParameters; None for the paper's Table 3 defaults). Angles in degrees,
+    numbers or arrays broadcast against each other: zenith from the vertical, azimuth clockwise from
+    north. A negative view zenith is the direction at azimuth + 180 (the signed view zenith of plane
+    sweeps). Both directions must be above the horizon. Returns GomsProportions with kc, kt, kg, kz of
+    the broadcast shape. Raises InputError for invalid parameters or directions.
+    """
+    p = parameters if parameters is not None else GomsParameters()
+    d = _sylva._goms_proportions(p, np.asarray(sun_zenith_deg, dtype=float), np.asarray(sun_azimuth_deg, dtype=float),
+                                 np.asarray(view_zenith_deg, dtype=float), np.asarray(view_azimuth_deg, dtype=float))
+    return GomsProportions(**d)
+
+
+def goms_brf(k: GomsProportions, s: GomsSignatures):
+    """BRF = Kc C + Kt T + Kg G + Kz Z (LS92), elementwise over the proportions' arrays."""
+    return k.kc * s.c + k.kt * s.t + k.kg * s.g + k.kz * s.z
+
+
+def run_goms(sweep: Union[GomsSweep, Mapping, str, os.PathLike]) -> GomsTable:
+    """The GOMS table `sylva goms` writes (goms.csv) for a GomsSweep, a GOMS file's path, or a dict
+    with the keys of one (docs/goms.md)."""
+    if isinstance(sweep, Mapping):
+        sweep = load_goms_string(sweep)
+    elif not isinstance(sweep, GomsSweep):
+        sweep = load_goms_file(sweep)
+    return _build(GomsTable, _sylva.run_goms(sweep))
+
+
+def write_brf_plot(brf: BrfTable, png: Union[str, os.PathLike], *, title: str = "",
+                   sun_zenith_deg: Optional[float] = None, svg: Union[str, os.PathLike, None] = None,
+                   y_label: str = "BRF") -> None:
+    """Draws a BrfTable of a plane sweep as `sylva run` draws brf.png: one line per band against the
+    signed view zenith (degrees; > 0 on the sun's side of the principal plane), with +- standard error
+    bars, and a dashed line at the sun's zenith when given. Needs no plotting package."""
+    series = [{"label": f"{name} {brf.wavelength_nm[b]:g} nm", "x": brf.vza_deg, "y": brf.brf[b],
+               "error": brf.standard_error[b]} for b, name in enumerate(brf.band)]
+    write_plot(os.fspath(png), series, title=title, x_label="view zenith (degrees; > 0 on the sun's side)",
+               y_label=y_label, marker_x=sun_zenith_deg, marker_label="sun" if sun_zenith_deg is not None else "",
+               svg=os.fspath(svg) if svg is not None else "")
+
+
+__all__ = [
+    "Error", "InputError", "IoError", "LimitError", "InternalError",
+    "Experiment", "load_experiment", "parse_experiment", "to_yaml", "run_experiment", "run_sweep", "read_sweep",
+    "RunResult", "BrfTable", "ViewFractions", "EnergyBudget", "PatchResults", "RadiosityStatus", "PhotonResult",
+    "Scene", "Tile", "load_scene_file", "build_scene", "read_obj", "write_obj", "write_ply", "write_scene_picture",
+    "ObjComponentSource",
+    "GomsParameters", "GomsProportions", "GomsSignatures", "GomsSweep", "GomsTable", "goms_proportions", "goms_brf",
+    "goms_terms", "load_goms_file", "load_goms_string", "run_goms",
+    "write_plot", "write_brf_plot",
+    "lsystem", "set_thread_count", "thread_count", "set_progress_mode", "ProgressMode",
+    "__version__", "git_revision",
+]

@@ -1,0 +1,96 @@
+"""Experiments from dicts and files: results as numpy arrays with coordinates, shapes and dtypes."""
+
+import numpy as np
+import pytest
+
+import sylva
+
+
+def test_parse_experiment_reads_the_dict(small):
+    x = sylva.parse_experiment(small, name="small")
+    assert x.name == "small"
+    assert x.band_names == ["red", "nir"]
+    np.testing.assert_array_equal(x.wavelength_nm, [671, 867])
+    assert (x.sun_zenith_deg, x.sun_azimuth_deg) == (30, 180)
+    np.testing.assert_array_equal(x.vza_deg, [-60, -45, -30, -15, 0, 15, 30, 45, 60])
+    # Principal plane, sun in the south: vza > 0 is the sun's side, azimuth 180.
+    np.testing.assert_array_equal(x.vaa_deg, [0, 0, 0, 0, 180, 180, 180, 180, 180])
+    assert x.solver == "radiosity"
+    assert x.scene.patch_count > 0
+    assert "sun:" in x.source and "zenith: 30" in x.source
+
+
+def test_to_yaml_keeps_floats_exact():
+    text = sylva.to_yaml({"a": 0.1, "b": [1e-300, 1 / 3], "c": "principal", "d": True, "e": None, "f": np.float32(0.5)})
+    assert "a: 0.1\n" in text
+    assert repr(1 / 3) in text and "1e-300" in text
+    assert '"principal"' in text and "d: true" in text
+    with pytest.raises(TypeError, match=r"x\.y: cannot write a set"):
+        sylva.to_yaml({"x": {"y": {1, 2}}})
+
+
+def test_brf_table_shapes_and_coordinates(small_run):
+    r = small_run
+    t = r.brf
+    assert isinstance(t, sylva.BrfTable)
+    assert t.band == ["red", "nir"]
+    assert t.wavelength_nm.dtype == np.float64 and t.wavelength_nm.shape == (2,)
+    assert t.vza_deg.shape == (9,) and t.vaa_deg.shape == (9,)
+    for name in ("brf", "standard_error", "single_leaf", "single_soil", "multiple"):
+        a = getattr(t, name)
+        assert a.dtype == np.float64 and a.shape == (2, 9), name
+        assert np.all(np.isfinite(a))
+    np.testing.assert_allclose(t.single_leaf + t.single_soil + t.multiple, t.brf, rtol=1e-12, atol=1e-15)
+    assert np.all(t.standard_error > 0)
+    np.testing.assert_array_equal(t["nir"], t.brf[1])
+    assert np.all(t["nir"] > t["red"])  # leaves and soil are brighter in the NIR
+    with pytest.raises(KeyError):
+        t["blue"]
+    f = r.fractions
+    total = f.sunlit_leaf + f.shaded_leaf + f.sunlit_soil + f.shaded_soil + f.other
+    np.testing.assert_allclose(total, 1, rtol=1e-12)
+
+
+def test_energy_closes(small_run):
+    e = small_run.energy
+    assert e.components == small_run.experiment.scene.components
+    assert e.absorbed.shape == (len(e.components), 2)
+    np.testing.assert_allclose(e.albedo + e.absorbed_fraction.sum(axis=0) + (e.lost + e.unconverged) / e.incident, 1,
+                               rtol=1e-9)
+    assert np.all(np.abs(e.closure) <= 1e-9 * e.incident)
+    assert small_run.radiosity.converged and small_run.radiosity.iterations > 1
+
+
+def test_patch_results(small_run):
+    p = small_run.patches
+    n = small_run.experiment.scene.patch_count
+    assert len(p) == n
+    assert p.irradiance.shape == (n, 2, 2) and p.irradiance.dtype == np.float64
+    assert p.exitance.shape == (n, 2, 2) and p.direct_irradiance.shape == (n, 2, 2)
+    assert p.absorbed.shape == (n, 2) and p.sunlit_fraction.shape == (n,)
+    assert p.normal.shape == (n, 3) and p.centroid.shape == (n, 3)
+    assert np.all((p.sunlit_fraction >= 0) & (p.sunlit_fraction <= 1))
+    # Absorbed flux of all patches, per component, is the energy budget's (W).
+    e = small_run.energy
+    for c, name in enumerate(e.components):
+        np.testing.assert_allclose(p.absorbed[p.component == c].sum(axis=0), e.absorbed[c], rtol=1e-9)
+
+
+def test_photon_solver(small):
+    small["solver"] = "both"
+    small["photon"] = {"photons": 20000, "photons_per_batch": 2000}
+    r = sylva.run_experiment(small)
+    assert r.solver == "both" and r.photon is not None
+    assert r.photon.brf.brf.shape == r.brf.brf.shape
+    assert r.photon.energy.albedo_stderr.shape == (2,)
+    assert r.photon.patches.irradiance.shape == r.patches.irradiance.shape
+    # Two solvers of one canopy agree within a few standard errors plus the radiosity model's bias.
+    assert np.all(np.abs(r.photon.energy.albedo - r.energy.albedo) < 5 * r.photon.energy.albedo_stderr + 0.02)
+
+
+def test_output_folder_and_force(small, tmp_path):
+    r = sylva.run_experiment(small, out=tmp_path)
+    assert (tmp_path / "brf.csv").exists() and len(r.files) >= 5
+    with pytest.raises(sylva.InputError, match="exists and is not empty; use --force"):
+        sylva.run_experiment(small, out=tmp_path)
+    sylva.run_experiment(sylva.parse_experiment(small), out=tmp_path, force=True)

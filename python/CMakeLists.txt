@@ -31,6 +31,10 @@ endforeach()
 add_custom_target(sylva_python_files ALL DEPENDS ${copied})
 add_dependencies(sylva_python sylva_python_files)
 
+# pip install of this folder, with no network: the package as built above.
+configure_file(packaging/setup.py.in ${CMAKE_CURRENT_BINARY_DIR}/setup.py @ONLY)
+configure_file(packaging/pyproject.toml ${CMAKE_CURRENT_BINARY_DIR}/pyproject.toml COPYONLY)
+
 if(SYLVA_BUILD_TESTS)
   # pytest, with the module and the command-line tool of this build (the round trip compares the two).
   add_test(NAME python.pytest

@@ -94,3 +94,21 @@ def test_output_folder_and_force(small, tmp_path):
     with pytest.raises(sylva.InputError, match="exists and is not empty; use --force"):
         sylva.run_experiment(small, out=tmp_path)
     sylva.run_experiment(sylva.parse_experiment(small), out=tmp_path, force=True)
+
+
+def test_brf_plot_with_numpy_alone(small_run, tmp_path):
+    sylva.write_brf_plot(small_run.brf, tmp_path / "brf.png", title="small", sun_zenith_deg=30, svg=tmp_path / "brf.svg")
+    assert (tmp_path / "brf.png").read_bytes()[:4] == b"\x89PNG"
+    assert b"<svg" in (tmp_path / "brf.svg").read_bytes()[:400]
+    with pytest.raises(ValueError, match="differ in length"):
+        sylva.write_plot(tmp_path / "bad.png", [{"label": "a", "x": [0, 1], "y": [1]}])
+
+
+def test_sweep_of_a_file(small, tmp_path):
+    small["sweep"] = {"sun.zenith": [20, 40]}
+    file = tmp_path / "sweep.yaml"
+    file.write_text(sylva.to_yaml(small))
+    assert sylva.read_sweep(file) == [("sun.zenith", ["20", "40"])]
+    r = sylva.run_sweep(file, tmp_path / "out")
+    assert r["runs"] == 2 and r["scenes_built"] == 1
+    assert (tmp_path / "out" / "brf.csv").exists()

@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include <fmt/format.h>
+
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/experiment/scene_file.hpp>
 #include <sylva/raycast/ray_caster.hpp>
@@ -91,10 +93,7 @@ void bind_scene(py::module_& m) {
       .def_property_readonly("size_x", &Tile::size_x, "m")
       .def_property_readonly("size_y", &Tile::size_y, "m")
       .def_property_readonly("area", &Tile::area, "m^2")
-      .def("__repr__", [](const Tile& t) {
-        return "Tile(x0=" + py::repr(py::float_(t.x0)).cast<std::string>() + ", x1=" + py::repr(py::float_(t.x1)).cast<std::string>() +
-               ", y0=" + py::repr(py::float_(t.y0)).cast<std::string>() + ", y1=" + py::repr(py::float_(t.y1)).cast<std::string>() + ")";
-      });
+      .def("__repr__", [](const Tile& t) { return fmt::format("Tile(x0={}, x1={}, y0={}, y1={})", t.x0, t.x1, t.y0, t.y1); });
 
   py::class_<Scene, std::shared_ptr<Scene>>(
       m, "Scene",
@@ -253,8 +252,8 @@ void bind_scene(py::module_& m) {
           "Disc patches as a dict of float32 arrays: centre (k, 3) m, normal (k, 3) unit, radius (k,) m,\n"
           "and patch (k,) their patch ids.")
       .def("__repr__", [](const Scene& s) {
-        return "<sylva.Scene: " + std::to_string(s.patch_count()) + " patches, " + std::to_string(s.components().size()) +
-               " components, tile " + std::to_string(s.tile().size_x()) + " m x " + std::to_string(s.tile().size_y()) + " m>";
+        return fmt::format("<sylva.Scene: {} patches, {} components, tile {:g} m x {:g} m>", s.patch_count(),
+                           s.components().size(), s.tile().size_x(), s.tile().size_y());
       });
 
   m.def(

@@ -8,7 +8,7 @@ from north (+y) toward east (+x). Irradiance in W/m^2, flux in W, areas in m^2, 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from typing import Optional
 
 import numpy as np
@@ -154,7 +154,7 @@ class PhotonResult:
     photons: int
     batches: int
     seconds: float
-    _run: object = None
+    _run: object = field(default=None, repr=False)
 
     @property
     def patches(self) -> PatchResults:

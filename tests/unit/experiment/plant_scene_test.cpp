@@ -1,0 +1,135 @@
+// Structure control on generated plant scenes, built from `scene:` text as users write it: LAI per
+// component on 4 m and 27 m tiles, LAD imposed on the aspen's own leaves, and the gap fraction of a
+// grass canopy against Beer's law.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <sylva/core/angles.hpp>
+#include <sylva/core/rng.hpp>
+#include <sylva/core/sampling.hpp>
+#include <sylva/experiment/scene_file.hpp>
+#include <sylva/plants/plant_model.hpp>
+#include <sylva/plants/structure.hpp>
+#include <sylva/raycast/ray_caster.hpp>
+
+using namespace sylva;
+
+namespace {
+
+Scene scene_of(const std::string& text, SceneReport* report = nullptr) {
+  return build_scene(YamlMap::load_string("scene:\n" + text, "test.yaml").map("scene"), report);
+}
+
+std::string aspen(double tile, int count, double lai, const std::string& extra = "") {
+  return "  tile: [" + std::to_string(tile) + ", " + std::to_string(tile) + "]\n" +
+         "  plants:\n    - {model: aspen, count: " + std::to_string(count) + ", placement: random, min_spacing: 1.8, seed: 4, lai: " +
+         std::to_string(lai) + ", parameters: {height: 9.2, dbh: 0.10, crown_base: 4.7, crown_diameter: 2.8}" + extra + "}\n";
+}
+
+std::vector<PatchId> leaves_of(const Scene& s, const std::string& component) {
+  const ComponentId c = *s.find_component(component);
+  return patches_of(s, std::span(&c, 1));
+}
+
+}  // namespace
+
+TEST(PlantScene, AspenLaiOnA4mTileIsWithinHalfAPercent) {
+  for (double lai : {0.5, 1.26, 3.1}) {
+    const Scene s = scene_of(aspen(4.0, 3, lai));
+    EXPECT_NEAR(s.area_index(*s.find_component("leaf")), lai, 0.005 * lai) << lai;
+  }
+}
+
+TEST(PlantScene, AspenLaiOnA27mTileIsWithinHalfAPercent) {
+  // 27 m x 27 m with 40 trees: the file's LAI, then the two other targets imposed on the same leaves.
+  SceneReport rep;
+  Scene s = scene_of(aspen(27.0, 40, 3.1), &rep);
+  const ComponentId leaf = *s.find_component("leaf");
+  EXPECT_NEAR(s.area_index(leaf), 3.1, 0.005 * 3.1);
+  ASSERT_EQ(rep.kinds.size(), 1u);
+  EXPECT_EQ(rep.kinds[0].plants.size(), 40u);
+  const auto leaves = leaves_of(s, "leaf");
+  EXPECT_GT(leaves.size(), 80'000u);
+  std::vector<Vec3> pivots;
+  for (PatchId p : leaves) pivots.push_back(PlantModel::leaf_pivot(s, p));
+  for (double lai : {0.5, 1.26}) {
+    impose_lai(s, leaves, lai, pivots);
+    EXPECT_NEAR(s.area_index(leaf), lai, 0.005 * lai) << lai;
+  }
+}
+
+TEST(PlantScene, AspenAndGrassLaiPerComponentAndTotal) {
+  const Scene s = scene_of(aspen(4.0, 3, 1.26) +
+                           "  understory:\n    - {model: grass, density: 30, seed: 5, lai: 0.26, lad: erectophile}\n"
+                           "  ground: {facet: 0.1}\n");
+  const double aspen_lai = s.area_index(*s.find_component("leaf"));
+  const double grass_lai = s.area_index(*s.find_component("grass"));
+  EXPECT_NEAR(aspen_lai, 1.26, 0.005 * 1.26);
+  EXPECT_NEAR(grass_lai, 0.26, 0.005 * 0.26);
+  EXPECT_NEAR(aspen_lai + grass_lai, 1.52, 0.005 * 1.52);
+}
+
+TEST(PlantScene, LadImposedOnAspenLeavesMatchesInKsAndG) {
+  // 6 trees on 6 m give about 1.3 x 10^4 leaves; each LAD re-orients the same leaves about their petioles.
+  Scene s = scene_of(aspen(6.0, 6, 1.26));
+  const auto leaves = leaves_of(s, "leaf");
+  ASSERT_GE(leaves.size(), 10'000u);
+  std::vector<Vec3> pivots;
+  for (PatchId p : leaves) pivots.push_back(PlantModel::leaf_pivot(s, p));
+  const ComponentId leaf = *s.find_component("leaf");
+  const double area = s.area(leaf);
+  for (const auto& lad : {LeafAngleDistribution::named("planophile"), LeafAngleDistribution::named("erectophile"),
+                          LeafAngleDistribution::named("plagiophile"), LeafAngleDistribution::named("extremophile"),
+                          LeafAngleDistribution::named("uniform"), LeafAngleDistribution::named("spherical"),
+                          LeafAngleDistribution::ellipsoidal_mean(40), LeafAngleDistribution::beta(2.5, 1.5)}) {
+    impose_lad(s, leaves, lad, 11, pivots);
+    EXPECT_NEAR(s.area(leaf), area, 1e-5 * area);
+    EXPECT_LT(ks_distance(s, leaves, lad), 0.02) << lad.describe();
+    for (double z : {0.0, 30.0, 60.0, 80.0})
+      EXPECT_NEAR(scene_g_function(s, leaves, radians(z)), lad.g_function(radians(z)), 0.01) << lad.describe() << " at " << z;
+  }
+  // The petiole ends stayed where they were.
+  for (std::size_t i = 0; i < leaves.size(); i += 97) ASSERT_LT(length(PlantModel::leaf_pivot(s, leaves[i]) - pivots[i]), 1e-5);
+}
+
+TEST(PlantScene, GrassGapFractionFollowsBeersLaw) {
+  // Single-blade plants (small leaves, random positions) at LAI 1 on a 2 m tile, no ground: the fraction of
+  // parallel rays that pass the canopy at zenith theta is exp(-G(theta) LAI / cos theta), G of the blades.
+  const double lai = 1.0;
+  const Scene s = scene_of(
+      "  tile: [2.0, 2.0]\n"
+      "  understory:\n    - {model: grass, density: 2000, seed: 9, lai: 1.0, lad: spherical, wood_component: stem,\n"
+      "       parameters: {tillers: 1, blades_per_tiller: 1, blade_length: 0.08, blade_width: 0.004, tiller_height: 0.3}}\n");
+  const auto blades = leaves_of(s, "grass");
+  const ComponentId blade = *s.find_component("grass");
+  const double lai_real = s.area_index(*s.find_component("grass"));
+  EXPECT_NEAR(lai_real, lai, 0.005);
+  const auto rc = make_ray_caster(s);
+  const Tile& t = s.tile();
+  const double top = s.bounds().hi.z + 0.1;
+  for (double z : {0.0, 30.0, 60.0}) {
+    const double g = scene_g_function(s, blades, radians(z));
+    const double expected = std::exp(-g * lai_real / std::cos(radians(z)));
+    const int n = 40'000;
+    std::vector<Point2> pts(n);
+    Rng rng(3, std::uint64_t(z));
+    stratified_2d(rng, 200, 200, pts);
+    const Vec3 d{std::sin(radians(z)), 0, -std::cos(radians(z))};
+    int gaps = 0;
+    for (const Point2& u : pts) {
+      Ray r;
+      r.origin = {t.x0 + u.x * t.size_x(), t.y0 + u.y * t.size_y(), top};
+      r.direction = d;
+      // Only blades count in Beer's law: a ray that meets a stem (the thin internodes) goes on past it.
+      Hit h = rc->intersect(r);
+      while (h.hit() && s.patch(h.patch).component != blade) h = rc->intersect(Ray::leaving(h.surface_point(), d));
+      gaps += h.hit() ? 0 : 1;
+    }
+    const double measured = double(gaps) / n;
+    const double se = std::sqrt(expected * (1 - expected) / n);
+    EXPECT_NEAR(measured, expected, std::max(0.02 * expected, 3 * se)) << "zenith " << z << " G " << g;
+  }
+}

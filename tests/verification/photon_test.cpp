@@ -372,11 +372,10 @@ TEST(Photon, RunWithBothSolversWritesTheComparison) {
   fs::remove_all(out);
 }
 
-TEST(Photon, DISABLED_AgreesWithRadiosityOnThePapersScenes) {
-  // The acceptance of the photon solver on the study's two 4 m scenes, at the radiosity quality of a real run.
-  // Slow (about 3 minutes on 2 cores), so not run by default: --gtest_also_run_disabled_tests. It does not
-  // pass today: in the NIR, radiosity's BRF is 1.0-1.2% above the photons' at a few views, because the
-  // radiosity model gives each leaf one exitance per side (docs/photon.md, "Radiosity against photons").
+TEST(Photon, AgreesWithRadiosityOnThePapersScenes) {
+  // The acceptance of the photon solver on the study's two 4 m scenes, with the radiosity sensor's final
+  // gather (its default): without it, radiosity's NIR BRF is 1.0-1.2% above the photons' at a few views,
+  // because it takes each seen leaf's mean multiple scattering (docs/photon.md). About 3-4 minutes.
   for (const char* file : {"paper-aspen-soil.yaml", "paper-aspen-grass.yaml"}) {
     std::printf("%s\n", file);
     Experiment x = load_experiment(std::filesystem::path(SYLVA_SOURCE_DIR) / "examples" / file);

@@ -32,7 +32,7 @@ std::vector<BrfView> compute_brf(const Scene& scene, const RayCaster& caster, co
     throw InputError(fmt::format("field of view {} degrees is outside (0, 90)", o.fov_deg));
   if (o.projection == Projection::perspective && !(o.distance_m > 0))
     throw InputError(fmt::format("sensor distance {} m is not positive", o.distance_m));
-  const RadianceEvaluator eval(scene, caster, table, sol, light);
+  const RadianceEvaluator eval(scene, caster, table, sol, light, o.gather_rays);
   const std::size_t nb = table.bands().size();
   SYLVA_CHECK(sol.patch_count == scene.patch_count(), "solution of {} patches for a scene of {}", sol.patch_count,
               scene.patch_count());
@@ -69,7 +69,7 @@ std::vector<BrfView> compute_brf(const Scene& scene, const RayCaster& caster, co
           const double phi = 2 * pi * u.y;
           r.direction = -vf.to_world({sz * std::cos(phi), sz * std::sin(phi), cz});
         }
-        const RadianceSample rs = eval.evaluate(r, single, multiple);
+        const RadianceSample rs = eval.evaluate(r, single, multiple, &rng);
         if (rs.kind == RadianceSample::Kind::none) {
           a.other += 1;
           continue;

@@ -6,8 +6,9 @@
 // The radiance of a view ray's hit point x on side s of patch i is
 //   L = [ sunlit(x) E_sun |n . sun| chi + (B_i^s - B1_i^s) ] / pi,
 // the single scattering of the direct sun computed at x itself with a shadow ray (so the hotspot is
-// resolved at the scale of the point, not of the patch), plus the patch side's multiple scattering from
-// the radiosity solution (B minus its first-order direct part B1). chi is the reflectance of side s when
+// resolved at the scale of the point, not of the patch), plus the multiple scattering: by default
+// gathered at x (rho_s H_d(x, s) + tau H_d(x, -s), H_d the diffuse irradiance that rays from x find in
+// the solution's exitances and the sky), or the patch side's B - B1 (B1 its first-order direct part). chi is the reflectance of side s when
 // the sun lights side s, else the transmittance of light arriving on the other side.
 // Components whose optics are one-sided (the ground) count as soil, all others as leaves.
 
@@ -29,6 +30,10 @@ struct BrfSensorOptions {
   Projection projection = Projection::orthographic;
   int rays_per_view = 16384;  // stratified over the tile (or the field of view)
   int batches = 16;           // independent replicates; the standard error is their spread
+  // Final gather: cosine-weighted rays per side of each seen point that gather its multiple scattering
+  // from the exitance of what they meet; 0 takes the seen patch side's mean instead, which biases the
+  // NIR BRF of leaves by about 1% (a leaf's exposed parts receive less scattered light than its mean).
+  int gather_rays = 1;
   double fov_deg = 10;        // perspective: full cone angle
   double distance_m = 100;    // perspective: from the aim point (tile centre on the ground)
   std::uint64_t seed = 1;

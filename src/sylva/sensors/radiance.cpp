@@ -2,19 +2,44 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include <sylva/core/error.hpp>
+#include <sylva/core/sampling.hpp>
+
 namespace sylva {
 
 RadianceEvaluator::RadianceEvaluator(const Scene& scene, const RayCaster& caster, const OpticalTable& optics,
-                                     const RadiositySolution& solution, const Illumination& light)
+                                     const RadiositySolution& solution, const Illumination& light, int gather_rays)
     : m_scene(scene), m_caster(caster), m_sol(solution), m_optics(optics.resolve(scene)),
-      m_sun(light.sun_direction()), m_nb(optics.bands().size()) {
+      m_sun(light.sun_direction()), m_nb(optics.bands().size()), m_gather(gather_rays) {
+  if (gather_rays < 0 || gather_rays > 4096)
+    throw InputError(fmt::format("final gather rays {} is outside [0, 4096]", gather_rays));
   for (std::size_t b = 0; b < m_nb; ++b) {
     m_sun_over_eh.push_back(light.sun_normal_irradiance(b) / light.horizontal(b));
     m_inv_eh.push_back(1.0 / light.horizontal(b));
+    m_sky_over_eh.push_back(light.sky_irradiance(b) / light.horizontal(b));
   }
 }
 
-RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple) const {
+void RadianceEvaluator::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
+  // Cosine-weighted directions: each ray's share of the irradiance is pi L / m = B / m for a Lambertian
+  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi).
+  const Frame f = Frame::from_normal(n);
+  const double w = 1.0 / m_gather;
+  for (int k = 0; k < m_gather; ++k) {
+    const Vec3 d = f.to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
+    const Hit h = m_caster.intersect(Ray::leaving(sp, d));
+    if (h.hit()) {
+      const std::size_t idx = m_sol.at(h.patch, h.side, 0);
+      for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sol.exitance[idx + b] * m_inv_eh[b];
+    } else if (h.kind == HitKind::sky) {
+      for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sky_over_eh[b];
+    }
+  }
+}
+
+RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng) const {
   RadianceSample out;
   const Hit h = m_caster.intersect(ray);
   if (!h.hit()) {
@@ -38,6 +63,21 @@ RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> sin
     const double chi = sun_on_seen_side ? seen.reflectance[b] : other.transmittance[b];
     single[b] = lit ? m_sun_over_eh[b] * std::abs(cn) * chi : 0.0;
     multiple[b] = (m_sol.exitance[idx + b] - m_sol.exitance_direct1[idx + b]) * m_inv_eh[b];
+  }
+  if (m_gather > 0 && rng) {
+    // B - B1 at the point: rho_s H_d(s) + tau H_d(-s), H_d the diffuse (sky and scattered) irradiance.
+    const Vec3 n_seen = h.side == Side::front ? sp.normal : -sp.normal;
+    thread_local std::vector<double> hd;
+    hd.assign(m_nb, 0.0);
+    gather(sp, n_seen, *rng, hd);
+    for (std::size_t b = 0; b < m_nb; ++b) multiple[b] = seen.reflectance[b] * hd[b];
+    bool transmits = false;
+    for (std::size_t b = 0; b < m_nb; ++b) transmits = transmits || other.transmittance[b] > 0;
+    if (transmits) {
+      hd.assign(m_nb, 0.0);
+      gather(sp, -n_seen, *rng, hd);
+      for (std::size_t b = 0; b < m_nb; ++b) multiple[b] += other.transmittance[b] * hd[b];
+    }
   }
   return out;
 }

@@ -197,8 +197,9 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& text, con
     x.sensor.distance_m = s.get_number_or("distance", 100, 1e-3, 1e7);
     x.sensor.rays_per_view = int(s.get_number_or("rays", 16384, 16, 1 << 26));
     x.sensor.batches = int(s.get_number_or("batches", 16, 2, 1024));
+    x.sensor.gather_rays = int(s.get_number_or("final_gather", x.sensor.gather_rays, 0, 4096));
     x.views = read_views(s, x.light, x.view_layout, &x.grid_zenith_step);
-    s.finish({"type", "fov", "distance", "rays", "batches", "plane", "zenith", "hemisphere"});
+    s.finish({"type", "fov", "distance", "rays", "batches", "final_gather", "plane", "zenith", "hemisphere"});
   } else {
     YamlMap empty = YamlMap::load_string("{}", name);
     x.views = read_views(empty, x.light, x.view_layout, &x.grid_zenith_step);

@@ -3,17 +3,16 @@
 // the small conversions they share. The module is thin: it converts arguments, calls the library, and
 // returns numpy arrays; every computation is the library's.
 
-#include <cstddef>
-#include <filesystem>
-#include <string>
-#include <vector>
-
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cstddef>
+#include <filesystem>
+#include <string>
 #include <sylva/core/vec.hpp>
+#include <vector>
 
 namespace sylva::python {
 

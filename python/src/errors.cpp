@@ -2,7 +2,6 @@
 // each carrying the library's message (for input errors also the file, line and column).
 
 #include <exception>
-
 #include <sylva/core/error.hpp>
 
 #include "bindings.hpp"

@@ -3,7 +3,6 @@
 // energy budget, and per-patch irradiance, sunlit fraction and absorbed flux.
 
 #include <memory>
-
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/experiment/run.hpp>
@@ -64,7 +63,8 @@ py::dict brf_dict(const BandSet& bands, const std::vector<BrfView>& brf) {
   const auto field = [&](double BrfBand::*member) {
     auto a = new_array<double>({nb, nv});
     for (py::ssize_t b = 0; b < nb; ++b)
-      for (py::ssize_t v = 0; v < nv; ++v) a.mutable_data()[b * nv + v] = brf[std::size_t(v)].bands[std::size_t(b)].*member;
+      for (py::ssize_t v = 0; v < nv; ++v)
+        a.mutable_data()[b * nv + v] = brf[std::size_t(v)].bands[std::size_t(b)].*member;
     return a;
   };
   d["brf"] = field(&BrfBand::brf);
@@ -176,13 +176,17 @@ void bind_experiment(py::module_& m) {
       .def_readonly("source", &Experiment::source, "The experiment's YAML text, as run.json keeps it.")
       .def_readonly("seed", &Experiment::seed)
       .def_property_readonly("band_names", [](const Experiment& x) { return band_names(x.bands); })
-      .def_property_readonly("wavelength_nm", [](const Experiment& x) { return to_array<double>(band_wavelengths(x.bands)); },
-                             "Centre wavelength of each band, nm.")
-      .def_property_readonly("sun_zenith_deg", [](const Experiment& x) { return x.light.sun_zenith_deg; }, "degrees")
-      .def_property_readonly("sun_azimuth_deg", [](const Experiment& x) { return x.light.sun_azimuth_deg; },
-                             "degrees, clockwise from north")
-      .def_property_readonly("diffuse_fraction", [](const Experiment& x) { return x.light.diffuse_fraction; },
-                             "E_sky / E_h; with a sky the BRF arrays are HDRF")
+      .def_property_readonly(
+          "wavelength_nm", [](const Experiment& x) { return to_array<double>(band_wavelengths(x.bands)); },
+          "Centre wavelength of each band, nm.")
+      .def_property_readonly(
+          "sun_zenith_deg", [](const Experiment& x) { return x.light.sun_zenith_deg; }, "degrees")
+      .def_property_readonly(
+          "sun_azimuth_deg", [](const Experiment& x) { return x.light.sun_azimuth_deg; },
+          "degrees, clockwise from north")
+      .def_property_readonly(
+          "diffuse_fraction", [](const Experiment& x) { return x.light.diffuse_fraction; },
+          "E_sky / E_h; with a sky the BRF arrays are HDRF")
       .def_property_readonly(
           "horizontal_irradiance",
           [](const Experiment& x) {
@@ -191,18 +195,21 @@ void bind_experiment(py::module_& m) {
             return to_array<double>(v);
           },
           "E_h per band, W/m^2 on a horizontal plane at the top of the canopy.")
-      .def_property_readonly("solver", [](const Experiment& x) { return solver_name(x.solver); },
-                             "'radiosity', 'photon' or 'both'")
-      .def_property_readonly("vza_deg", [](const Experiment& x) { return views_vza(x.views); },
-                             "Signed view zenith of each view, degrees.")
-      .def_property_readonly("vaa_deg", [](const Experiment& x) { return views_vaa(x.views); },
-                             "The sensor's azimuth of each view, degrees in [0, 360), clockwise from north.")
+      .def_property_readonly(
+          "solver", [](const Experiment& x) { return solver_name(x.solver); }, "'radiosity', 'photon' or 'both'")
+      .def_property_readonly(
+          "vza_deg", [](const Experiment& x) { return views_vza(x.views); },
+          "Signed view zenith of each view, degrees.")
+      .def_property_readonly(
+          "vaa_deg", [](const Experiment& x) { return views_vaa(x.views); },
+          "The sensor's azimuth of each view, degrees in [0, 360), clockwise from north.")
       .def_readonly("view_layout", &Experiment::view_layout, "'plane' or 'hemisphere'")
       .def_property_readonly(
           "scene", [](const ExperimentPtr& x) { return std::shared_ptr<Scene>(x, &x->scene); },
           "The experiment's scene (shares the experiment's lifetime; do not change it before running).")
-      .def_property_readonly("scene_notes", [](const Experiment& x) { return x.scene_report.lines; },
-                             "What the scene section built, as `sylva run` prints it.")
+      .def_property_readonly(
+          "scene_notes", [](const Experiment& x) { return x.scene_report.lines; },
+          "What the scene section built, as `sylva run` prints it.")
       .def("__repr__", [](const Experiment& x) {
         return "<sylva.Experiment '" + x.name + "': " + std::to_string(x.scene.patch_count()) + " patches, " +
                std::to_string(x.bands.size()) + " bands, " + std::to_string(x.views.size()) + " views, solver " +
@@ -273,7 +280,8 @@ void bind_experiment(py::module_& m) {
              const auto nb = py::ssize_t(p.bands.size()), nc = py::ssize_t(p.absorbed_stderr.size());
              auto a = new_array<double>({nc, nb});
              for (py::ssize_t c = 0; c < nc; ++c)
-               for (py::ssize_t b = 0; b < nb; ++b) a.mutable_data()[c * nb + b] = p.absorbed_stderr[std::size_t(c)][std::size_t(b)];
+               for (py::ssize_t b = 0; b < nb; ++b)
+                 a.mutable_data()[c * nb + b] = p.absorbed_stderr[std::size_t(c)][std::size_t(b)];
              d["absorbed_stderr"] = a;
              d["photons"] = p.photons;
              d["batches"] = p.batches;

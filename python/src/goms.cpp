@@ -12,7 +12,9 @@ namespace {
 
 using Angles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-Vec3 toward(double zenith_deg, double azimuth_deg) { return direction_from_angles(radians(zenith_deg), radians(azimuth_deg)); }
+Vec3 toward(double zenith_deg, double azimuth_deg) {
+  return direction_from_angles(radians(zenith_deg), radians(azimuth_deg));
+}
 
 py::dict proportions_dict(const std::vector<GomsProportions>& k, const py::object& shape) {
   std::vector<double> kc, kt, kg, kz;
@@ -38,8 +40,8 @@ void bind_goms(py::module_& m) {
       .def(py::init([](double lambda_r2, double b_over_r, double h_over_b, double dh_over_b, bool mutual_shadowing) {
              return GomsParameters{lambda_r2, b_over_r, h_over_b, dh_over_b, mutual_shadowing};
            }),
-           py::arg("lambda_r2") = 0.08, py::arg("b_over_r") = 3.0, py::arg("h_over_b") = 2.6, py::arg("dh_over_b") = 0.01,
-           py::arg("mutual_shadowing") = true)
+           py::arg("lambda_r2") = 0.08, py::arg("b_over_r") = 3.0, py::arg("h_over_b") = 2.6,
+           py::arg("dh_over_b") = 0.01, py::arg("mutual_shadowing") = true)
       .def_readwrite("lambda_r2", &GomsParameters::lambda_r2,
                      "lambda R^2: crowns per m^2 of ground times the crown radius squared (m^2); >= 0")
       .def_readwrite("b_over_r", &GomsParameters::b_over_r, "vertical half-axis over horizontal radius; > 0")
@@ -47,7 +49,8 @@ void bind_goms(py::module_& m) {
       .def_readwrite("dh_over_b", &GomsParameters::dh_over_b, "spread of the centre heights over b")
       .def_readwrite("mutual_shadowing", &GomsParameters::mutual_shadowing,
                      "LS92's mutual shadowing between crowns; False gives Kc = F (1 - Kg)")
-      .def("validate", [](const GomsParameters& p) { validate(p); }, "Raises InputError for invalid parameters.")
+      .def(
+          "validate", [](const GomsParameters& p) { validate(p); }, "Raises InputError for invalid parameters.")
       .def("__repr__", [](const GomsParameters& p) {
         return "GomsParameters(lambda_r2=" + py::repr(py::float_(p.lambda_r2)).cast<std::string>() +
                ", b_over_r=" + py::repr(py::float_(p.b_over_r)).cast<std::string>() +
@@ -75,7 +78,8 @@ void bind_goms(py::module_& m) {
           if (one_sun && n > 0) {
             goms_proportions(p, toward(sun_zenith.data()[0], sun_azimuth.data()[0]), views, k);
           } else {
-            for (std::size_t i = 0; i < n; ++i) k[i] = goms_proportions(p, toward(a[0].data()[i], a[1].data()[i]), views[i]);
+            for (std::size_t i = 0; i < n; ++i)
+              k[i] = goms_proportions(p, toward(a[0].data()[i], a[1].data()[i]), views[i]);
           }
         }
         return proportions_dict(k, shape);
@@ -87,7 +91,8 @@ void bind_goms(py::module_& m) {
       "goms_terms",
       [](const GomsParameters& p, double sun_zenith_deg, double sun_azimuth_deg, double view_zenith_deg,
          double view_azimuth_deg) {
-        const GomsTerms t = goms_terms(p, toward(sun_zenith_deg, sun_azimuth_deg), toward(view_zenith_deg, view_azimuth_deg));
+        const GomsTerms t =
+            goms_terms(p, toward(sun_zenith_deg, sun_azimuth_deg), toward(view_zenith_deg, view_azimuth_deg));
         py::dict d;
         d["theta_i"] = t.theta_i;
         d["theta_v"] = t.theta_v;
@@ -148,7 +153,8 @@ void bind_goms(py::module_& m) {
         const std::string text = py::isinstance<py::str>(source) ? source.cast<std::string>() : to_yaml(source);
         return load_goms_string(text, name);
       },
-      py::arg("source"), py::arg("name") = "<dict>", "A GOMS sweep from YAML text or a dict with the keys of a GOMS file.");
+      py::arg("source"), py::arg("name") = "<dict>",
+      "A GOMS sweep from YAML text or a dict with the keys of a GOMS file.");
   m.def(
       "run_goms",
       [](const GomsSweep& sweep) {

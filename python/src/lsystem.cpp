@@ -3,7 +3,6 @@
 
 #include <map>
 #include <memory>
-
 #include <sylva/lsystem/lsystem.hpp>
 
 #include "bindings.hpp"
@@ -29,7 +28,8 @@ void bind_lsystem(py::module_& m) {
           [](const Grammar& g) { return std::map<std::string, double>(g.constants.begin(), g.constants.end()); },
           "The grammar's `define` constants after any replacement, {name: value}.")
       .def("__repr__", [](const Grammar& g) {
-        return "<sylva.lsystem.Grammar '" + g.file + "', derivation length " + std::to_string(g.derivation_length) + ">";
+        return "<sylva.lsystem.Grammar '" + g.file + "', derivation length " + std::to_string(g.derivation_length) +
+               ">";
       });
 
   m.def(
@@ -50,7 +50,8 @@ void bind_lsystem(py::module_& m) {
   m.def(
       "grow",
       [](const Grammar& grammar, std::shared_ptr<Scene> scene, std::uint64_t seed, std::optional<int> steps,
-         py::handle origin, std::uint32_t plant, std::size_t max_modules, std::size_t max_patches, bool derived_string) {
+         py::handle origin, std::uint32_t plant, std::size_t max_modules, std::size_t max_patches,
+         bool derived_string) {
         if (!scene) scene = std::make_shared<Scene>();
         lsystem::GrowOptions o;
         o.seed = seed;

@@ -24,8 +24,10 @@ void bind_plot(py::module_& m) {
           const py::dict d = py::reinterpret_borrow<py::dict>(h);
           PlotSeries s;
           s.label = d.contains("label") ? d["label"].cast<std::string>() : std::string();
-          s.x = py::cast<std::vector<double>>(py::module_::import("numpy").attr("asarray")(d["x"], "float64").attr("tolist")());
-          s.y = py::cast<std::vector<double>>(py::module_::import("numpy").attr("asarray")(d["y"], "float64").attr("tolist")());
+          s.x = py::cast<std::vector<double>>(
+              py::module_::import("numpy").attr("asarray")(d["x"], "float64").attr("tolist")());
+          s.y = py::cast<std::vector<double>>(
+              py::module_::import("numpy").attr("asarray")(d["y"], "float64").attr("tolist")());
           if (d.contains("error") && !d["error"].is_none())
             s.error = py::cast<std::vector<double>>(
                 py::module_::import("numpy").attr("asarray")(d["error"], "float64").attr("tolist")());

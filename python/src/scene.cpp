@@ -1,10 +1,9 @@
 // Scenes: the tile, components and patches, their geometry as numpy arrays, scene files and dicts, mesh
 // import and export (OBJ, PLY), and structure pictures.
 
-#include <memory>
-
 #include <fmt/format.h>
 
+#include <memory>
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/experiment/scene_file.hpp>
 #include <sylva/raycast/ray_caster.hpp>
@@ -82,8 +81,10 @@ void bind_scene(py::module_& m) {
   py::class_<Tile>(m, "Tile",
                    "The periodic tile: x in [x0, x1), y in [y0, y1), metres; x east, y north. A ray leaving\n"
                    "through a side wall re-enters through the opposite wall.")
-      .def(py::init([](double x0, double x1, double y0, double y1) { return Tile{x0, x1, y0, y1}; }), py::arg("x0"),
-           py::arg("x1"), py::arg("y0"), py::arg("y1"))
+      .def(py::init([](double x0, double x1, double y0, double y1) {
+             return Tile{x0, x1, y0, y1};
+           }),
+           py::arg("x0"), py::arg("x1"), py::arg("y0"), py::arg("y1"))
       .def_static("centred", &Tile::centred, py::arg("size_x"), py::arg("size_y"),
                   "A tile of size_x by size_y metres centred on the origin.")
       .def_readwrite("x0", &Tile::x0, "m")
@@ -93,21 +94,24 @@ void bind_scene(py::module_& m) {
       .def_property_readonly("size_x", &Tile::size_x, "m")
       .def_property_readonly("size_y", &Tile::size_y, "m")
       .def_property_readonly("area", &Tile::area, "m^2")
-      .def("__repr__", [](const Tile& t) { return fmt::format("Tile(x0={}, x1={}, y0={}, y1={})", t.x0, t.x1, t.y0, t.y1); });
+      .def("__repr__",
+           [](const Tile& t) { return fmt::format("Tile(x0={}, x1={}, y0={}, y1={})", t.x0, t.x1, t.y0, t.y1); });
 
   py::class_<Scene, std::shared_ptr<Scene>>(
       m, "Scene",
       "A scene: patches (planar polygons, discs, multi-triangle organs) with components, in one periodic\n"
       "tile. Metres and m^2; frame x east, y north, z up; a patch's front is the side its normal points to.")
-      .def(py::init([](std::optional<Tile> tile) { return std::make_shared<Scene>(tile ? *tile : Tile::centred(1, 1)); }),
+      .def(py::init(
+               [](std::optional<Tile> tile) { return std::make_shared<Scene>(tile ? *tile : Tile::centred(1, 1)); }),
            py::arg("tile") = py::none(), "An empty scene; the tile defaults to 1 m x 1 m centred on the origin.")
       .def_property("tile", &Scene::tile, &Scene::set_tile, "The periodic tile (Tile), metres.")
       .def("add_component", &Scene::add_component, py::arg("name"), "Id of a component, added if new.")
       .def("find_component", &Scene::find_component, py::arg("name"), "Id of a component, or None.")
       .def("component_name", &Scene::component_name, py::arg("id"))
-      .def_property_readonly("components",
-                             [](const Scene& s) { return std::vector<std::string>(s.components().begin(), s.components().end()); },
-                             "Component names, in id order.")
+      .def_property_readonly(
+          "components",
+          [](const Scene& s) { return std::vector<std::string>(s.components().begin(), s.components().end()); },
+          "Component names, in id order.")
       .def(
           "add_triangle",
           [](Scene& s, py::handle a, py::handle b, py::handle c, py::handle component) {
@@ -119,13 +123,15 @@ void bind_scene(py::module_& m) {
       .def(
           "add_quad",
           [](Scene& s, py::handle a, py::handle b, py::handle c, py::handle d, py::handle component) {
-            return s.add_quad(to_vec3(a, "a"), to_vec3(b, "b"), to_vec3(c, "c"), to_vec3(d, "d"), component_arg(s, component));
+            return s.add_quad(to_vec3(a, "a"), to_vec3(b, "b"), to_vec3(c, "c"), to_vec3(d, "d"),
+                              component_arg(s, component));
           },
           py::arg("a"), py::arg("b"), py::arg("c"), py::arg("d"), py::arg("component"),
           "Adds a planar quad (m, counter-clockwise from the front); returns the patch id.")
       .def(
           "add_polygon",
-          [](Scene& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& loop, py::handle component) {
+          [](Scene& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& loop,
+             py::handle component) {
             const auto pts = to_points(loop, "loop");
             return s.add_polygon(pts, component_arg(s, component));
           },
@@ -135,16 +141,19 @@ void bind_scene(py::module_& m) {
       .def(
           "add_disc",
           [](Scene& s, py::handle centre, py::handle normal, double radius, py::handle component) {
-            return s.add_disc(to_vec3(centre, "centre"), to_vec3(normal, "normal"), radius, component_arg(s, component));
+            return s.add_disc(to_vec3(centre, "centre"), to_vec3(normal, "normal"), radius,
+                              component_arg(s, component));
           },
           py::arg("centre"), py::arg("normal"), py::arg("radius"), py::arg("component"),
           "Adds a disc of radius m around centre (m), front toward normal; returns the patch id.")
       .def(
           "add_mesh",
           [](Scene& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& vertices,
-             const py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>& triangles, py::handle component) {
+             const py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>& triangles,
+             py::handle component) {
             const auto pts = to_points(vertices, "vertices");
-            if (triangles.ndim() != 2 || triangles.shape(1) != 3) throw py::value_error("triangles must have shape (n, 3)");
+            if (triangles.ndim() != 2 || triangles.shape(1) != 3)
+              throw py::value_error("triangles must have shape (n, 3)");
             std::vector<std::array<std::uint32_t, 3>> tri(std::size_t(triangles.shape(0)));
             for (std::size_t i = 0; i < tri.size(); ++i)
               for (int k = 0; k < 3; ++k) tri[i][k] = triangles.data()[3 * i + k];

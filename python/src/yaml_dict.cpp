@@ -1,9 +1,9 @@
 // Python values to YAML text, so that an experiment given as a dict goes through the same parser (and
 // the same validation and messages) as a file.
 
-#include <cmath>
-
 #include <yaml-cpp/yaml.h>
+
+#include <cmath>
 
 #include "bindings.hpp"
 

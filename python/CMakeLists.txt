@@ -1,6 +1,11 @@
 # The Python module `sylva`, laid out in the build tree as an importable package:
 #   <build>/python/sylva/__init__.py, _sylva.<abi>.so
 # so that PYTHONPATH=<build>/python python3 -c 'import sylva' works (docs/python.md).
+if(NOT SYLVA_PYTHON_AVAILABLE)
+  message(FATAL_ERROR "SYLVA_BUILD_PYTHON is on, but pybind11, the Python headers or numpy were not found "
+                      "(Debian: pybind11-dev python3-dev python3-numpy); install them or pass -DSYLVA_BUILD_PYTHON=OFF")
+endif()
+
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/sylva)
 
 pybind11_add_module(sylva_python MODULE NO_EXTRAS

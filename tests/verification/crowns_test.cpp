@@ -10,6 +10,8 @@
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/progress.hpp>
+#include <sylva/core/rng.hpp>
+#include <sylva/core/sampling.hpp>
 #include <sylva/crowns/crown.hpp>
 #include <sylva/crowns/porous_caster.hpp>
 #include <sylva/radiosity/solver.hpp>
@@ -99,28 +101,46 @@ TEST(PorousCrown, OneChordRepeated) {
   EXPECT_NEAR(p, std::exp(-0.5 * c.favd * s), 1e-3);
 }
 
-TEST(PorousCrown, LightFromInsideLeavesWithTheGapOfItsPath) {
-  // Rays leaving the inner side of a facet cross the crown to the far side: they pass with the gap of
-  // the path inside, and stop on the far facet's inner side otherwise.
+TEST(PorousCrown, LightFromInsideStaysInside) {
+  // Rays leaving the inner side of a facet cross the crown and stop on the inner side of a far facet.
   OneCrown st(10.0);
   const Crown& c = st.crown();
-  const PatchId top = c.first_facet;  // a facet of the top cap
-  const SurfacePoint sp = st.scene.sample_point(top, 0.3, 0.3);
-  const Vec3 d{0.05, 0.02, -1.0};
-  const Vec3 dir = normalize(d);
-  const double s = c.envelope.exit_distance(sp.position, dir);
-  const double p = c.gap(dir, s);
-  const int n = 20000;
-  int passed = 0, far_inner = 0;
-  for (int k = 0; k < n; ++k) {
-    SurfacePoint q = sp;
-    q.position = sp.position + Vec3{1e-7 * (k % 200), 1e-7 * (k / 200), 0};
-    const Hit h = st.caster->intersect(Ray::leaving(q, dir));
-    if (!h.hit()) ++passed;
-    else far_inner += h.side == Side::back && st.set->crown_of_facet(h.patch) == 0u;
+  const SurfacePoint sp = st.scene.sample_point(c.first_facet, 0.3, 0.3);  // a facet of the top cap
+  Rng rng(3);
+  for (int k = 0; k < 2000; ++k) {
+    const Frame f = Frame::from_normal(-sp.normal);
+    const Vec3 dir = f.to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
+    const Hit h = st.caster->intersect(Ray::leaving(sp, dir));
+    ASSERT_TRUE(h.hit());
+    EXPECT_EQ(h.side, Side::back);
+    EXPECT_EQ(st.set->crown_of_facet(h.patch), 0u);
+    EXPECT_NEAR(h.distance, c.envelope.exit_distance(sp.position, dir), 1e-4);
   }
-  EXPECT_NEAR(double(passed) / n, p, 4 * std::sqrt(p * (1 - p) / n) + 1e-3);
-  EXPECT_EQ(passed + far_inner, n);
+}
+
+TEST(PorousCrown, EmissionOfAnOuterSideIsWeightedByWhatItWouldIntercept) {
+  // A ray leaving a facet's outer side along d escapes with 1 - P(chord behind along -d), else it is
+  // returned to the facet's front.
+  OneCrown st(8.0);
+  const Crown& c = st.crown();
+  const PatchId f = c.first_facet + 40;
+  const SurfacePoint sp = st.scene.sample_point(f, 0.5, 0.5);
+  const Frame fr = Frame::from_normal(sp.normal);
+  for (const Vec3 local : {Vec3{0, 0, 1}, normalize(Vec3{0.9, 0, 0.3}), normalize(Vec3{-0.5, 0.7, 0.2})}) {
+    const Vec3 d = fr.to_world(local);
+    const double a = 1 - c.gap(d, c.envelope.exit_distance(sp.position, -d));
+    const int n = 20000;
+    int escaped = 0, returned = 0;
+    for (int k = 0; k < n; ++k) {
+      SurfacePoint q = sp;
+      q.position = sp.position + sp.normal * (1e-9 * k);
+      const Hit h = st.caster->intersect(Ray::leaving(q, d));
+      if (!h.hit()) ++escaped;
+      else returned += h.patch == f && h.side == Side::front && h.distance == 0;
+    }
+    EXPECT_EQ(escaped + returned, n);
+    EXPECT_NEAR(double(escaped) / n, a, 4 * std::sqrt(a * (1 - a) / n) + 1e-3);
+  }
 }
 
 TEST(PorousCrown, DirectLightOnAFacetIsWhatItIntercepts) {

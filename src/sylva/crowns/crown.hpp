@@ -95,10 +95,10 @@ class CrownSet {
   PatchId m_first = 0;
 };
 
-// Replaces nothing: appends to `out` one simplified tree per tree of the realistic scene `scene` with
-// the same crown envelope (crown base and height from the tree's patches, horizontal semi-axis half its
-// crown diameter, centred on the crown's leaves) and the same leaf area (of `leaf_component`).
-// Returns the specs used. The plants come from PlantReport ranges.
+// Conversion of realistic trees (their PlantReports in `scene`) into simplified ones with the same crown
+// envelope (height and crown base from the tree, horizontal semi-axis half its crown diameter, the axis
+// through the middle of its leaves' horizontal extent) and the same leaf area (of `leaf_component`); the
+// rest (resolution, trunk, LAD) from `prototype`. Reports the patch counts before and after.
 struct ConversionReport {
   std::size_t realistic_patches = 0, simplified_patches = 0;  // trees only (no ground)
   double realistic_leaf_area = 0, simplified_leaf_area = 0;  // m^2

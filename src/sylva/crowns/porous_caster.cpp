@@ -49,22 +49,46 @@ class PorousCaster final : public RayCaster {
   const RayCasterOptions& options() const override { return m_base->options(); }
   std::size_t primitive_count() const override { return m_base->primitive_count(); }
 
-  Hit intersect(const Ray& ray) const override { return walk(ray, hash_ray(m_seed, ray), 0); }
+  Hit intersect(const Ray& ray) const override {
+    const std::uint64_t h = hash_ray(m_seed, ray);
+    // Light leaving a crown's outer side: it escapes along d with the probability a(d) = 1 - P that light
+    // arriving along -d would be intercepted here (reciprocity); the rest returns to the facet.
+    if (ray.exclude_patch != no_patch)
+      if (const auto c = m_crowns->crown_of_facet(ray.exclude_patch)) {
+        const Patch& patch = m_scene.patch(ray.exclude_patch);
+        if (dot(ray.direction, patch.normal) > 0) {
+          const Crown& crown = m_crowns->crowns()[*c];
+          const double s = crown.envelope.exit_distance(local(ray.origin, crown), -ray.direction);
+          if (uniform(h, 0) < crown.gap(ray.direction, s)) {
+            Hit back;
+            back.kind = HitKind::patch;
+            back.patch = ray.exclude_patch;
+            back.triangle = ray.exclude_triangle;
+            back.side = Side::front;
+            back.point = ray.origin;
+            back.normal = patch.normal;
+            back.image_dx = ray.exclude_dx;
+            back.image_dy = ray.exclude_dy;
+            return back;
+          }
+        }
+      }
+    return walk(ray, h, 1);
+  }
 
   bool occluded(const Ray& ray) const override {
     const std::uint64_t h = hash_ray(m_seed, ray);
-    std::uint32_t k = 0;
     if (ray.exclude_patch != no_patch) {
       if (const auto c = m_crowns->crown_of_facet(ray.exclude_patch)) {
         const Crown& crown = m_crowns->crowns()[*c];
         if (dot(ray.direction, m_scene.patch(ray.exclude_patch).normal) <= 0) return true;  // the inner side
         const Vec3 x = local(ray.origin, crown);
         const double s = crown.envelope.exit_distance(x, -ray.direction);
-        if (uniform(h, k++) < crown.gap(ray.direction, s)) return true;  // the light passes this point
+        if (uniform(h, 0) < crown.gap(ray.direction, s)) return true;  // the light passes this point
       }
     }
     if (!m_base->occluded(ray)) return false;
-    return walk(ray, h, k).hit();
+    return walk(ray, h, 1).hit();
   }
 
  private:
@@ -92,11 +116,8 @@ class PorousCaster final : public RayCaster {
           const double s = crown.envelope.exit_distance(x, d);
           pass = uniform(h, k) < crown.gap(d, s);
           if (pass) grants.add(*c);
-        } else if (grants.take(*c)) {
-          pass = true;
         } else {
-          const double s = std::min(crown.envelope.exit_distance(x, -d), travelled + hit.distance);
-          pass = uniform(h, k) < crown.gap(d, s);
+          pass = grants.take(*c);  // light from inside the crown never leaves through its gaps
         }
       }
       if (!pass || k > 100000) {

@@ -5,13 +5,19 @@
 // already use.
 //
 // The rule (docs/paper-simplified.md, "The porous scheme"). A crown is a convex envelope of facets whose
-// fronts face out. Along a ray, every crossing of a crown is one Bernoulli trial:
-//   - meeting a facet from outside (its front), the ray would cross the chord s from that point to where
-//     its line leaves the envelope; it passes with P = exp(-G FAVD s), and then also passes the facet
-//     where it leaves; otherwise it stops on the facet it met (and scatters there with the leaf optics);
-//   - meeting a facet from inside (its back) without having passed in, the ray started inside the crown
-//     (it left the inner side of a facet of it: light transmitted into the crown); it has crossed
-//     s = the part of its path inside the envelope, and passes with exp(-G FAVD s) or stops on that facet.
+// fronts face out; each facet stands for the foliage of the crown behind it.
+//   - A ray meeting a facet from outside (its front) would cross the chord s from that point to where its
+//     line leaves the envelope; it passes with P = exp(-G FAVD s), and then also passes the facet where it
+//     leaves; otherwise it stops on the facet it met (and scatters there with the leaf optics).
+//   - A ray meeting a facet from inside (its back) without having passed in started inside the crown
+//     (light transmitted into it): it stops there. Light inside a crown is scattered again by it, never
+//     let out through its gaps, so a view from outside, which sees only the outer sides and what lies
+//     beyond the gaps, accounts for all the light that leaves.
+//   - A ray leaving a facet's outer side (the facet's emission) escapes with a(d) = 1 - exp(-G FAVD s), s
+//     the chord behind the facet along -d, and otherwise returns to the facet it left (intersect() reports
+//     that facet's front): by reciprocity a facet that intercepts light arriving along -d with probability
+//     a(d) sends light along d with the weight a(d), so that the crown's emission and the sensor, which
+//     sees the facet with a(d) and its radiance B / pi, agree.
 // occluded() is the direct-light question "does the light along -d reach this surface point and
 // interact with it here": for a ray leaving a porous facet toward the outside, the light arriving
 // from outside along -d would be intercepted at that point only with 1 - exp(-G FAVD s), s the chord it

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/scene_file.hpp>
 
 namespace sylva {
@@ -158,6 +159,7 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& text, con
     }
     s.finish({"zenith", "azimuth", "irradiance"});
   }
+  finish_crowns(x);  // the paper scheme's labels depend on the sun
   if (top.has("sky")) {
     YamlMap s = top.map("sky");
     x.light.diffuse_fraction = s.get_number_or("diffuse_fraction", 0, 0, 1);

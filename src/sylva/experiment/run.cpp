@@ -8,6 +8,7 @@
 
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/core/parallel.hpp>
+#include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/plot.hpp>
 #include <sylva/photon/compare.hpp>
 #include <sylva/photon/patch_results.hpp>
@@ -134,7 +135,7 @@ RunResult run_experiment(const Experiment& x, const RunOptions& o) {
   prepare_folder(o.out, o.force);
   RunResult res;
   const Scene& scene = x.scene;
-  const auto caster = make_ray_caster(scene);
+  const auto caster = make_experiment_caster(scene, x.scene_report, x.seed);
   res.seconds_scene = since(t0);
 
   const bool use_radiosity = x.solver != SolverKind::photon, use_photon = x.solver != SolverKind::radiosity;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <sylva/core/rng.hpp>
+#include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/plants/placement.hpp>
 #include <sylva/plants/structure.hpp>
@@ -241,6 +242,7 @@ Scene build_scene(YamlMap m, SceneReport* report) {
   for (const char* list : {"plants", "understory"})
     if (m.has(list))
       for (YamlMap e : m.maps(list)) build_plants(std::move(e), scene, rep, std::string(list) == "plants" ? "aspen" : "grass");
+  if (m.has("crowns")) build_crowns(m.maps("crowns"), scene, rep);
   if (m.has("ground")) {
     YamlMap g = m.map("ground");
     const double facet = g.get_number_or("facet", 0.1, 1e-4, 1e4);
@@ -251,8 +253,8 @@ Scene build_scene(YamlMap m, SceneReport* report) {
     if (report) report->ground_component = comp;
     note(fmt::format("ground: {} facets of {} m at z = {} m", n, facet, z));
   }
-  m.finish({"tile", "random_leaves", "mesh", "plants", "understory", "ground"});
-  if (scene.patch_count() == 0) throw InputError(m.where(), "the scene is empty: give plants, random_leaves, mesh or ground");
+  m.finish({"tile", "random_leaves", "mesh", "plants", "understory", "crowns", "ground"});
+  if (scene.patch_count() == 0) throw InputError(m.where(), "the scene is empty: give plants, crowns, random_leaves, mesh or ground");
   return scene;
 }
 

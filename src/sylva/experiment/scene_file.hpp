@@ -2,6 +2,7 @@
 // The `scene:` section of sylva's input files (docs/experiment.md lists every key).
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include <sylva/scene/scene.hpp>
 
 namespace sylva {
+
+class CrownSet;
 
 struct SceneReport {
   std::vector<std::string> lines;  // what was built, for the user ("imported x.obj: 120 faces, 2 skipped")
@@ -24,6 +27,7 @@ struct SceneReport {
     std::string lad;  // imposed LAD, or empty
   };
   std::vector<Kind> kinds;  // plants: and understory: entries, in file order
+  std::shared_ptr<const CrownSet> crowns;  // simplified trees of `crowns:` entries (experiment/crowns_file.hpp)
 };
 
 // Builds the scene a `scene:` mapping describes.

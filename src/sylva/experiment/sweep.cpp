@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sylva/core/atomic_file.hpp>
+#include <sylva/experiment/crowns_file.hpp>
 #include <sylva/version_info.hpp>
 
 namespace sylva {
@@ -123,7 +124,7 @@ SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
     if (!solver || key != scene_key) {
       scene_owner = std::make_unique<Experiment>(std::move(parsed));
       current = scene_owner.get();
-      caster = make_ray_caster(scene_owner->scene);
+      caster = make_experiment_caster(scene_owner->scene, scene_owner->scene_report, scene_owner->seed);
       solver = std::make_unique<RadiositySolver>(scene_owner->scene, *caster, scene_owner->radiosity);
       scene_key = key;
       ++res.scenes_built;

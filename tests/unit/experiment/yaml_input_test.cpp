@@ -36,14 +36,14 @@ TEST(SceneFile, BuildsRandomLeavesAndGround) {
 
 TEST(SceneFile, ErrorsNameFileLineKeyAndValue) {
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  tyle: 3\n"),
-            "exp.yaml:3:3: unknown key 'scene.tyle' in scene (known keys: tile, random_leaves, mesh, plants, understory, ground)");
+            "exp.yaml:3:3: unknown key 'scene.tyle' in scene (known keys: tile, random_leaves, mesh, plants, understory, crowns, ground)");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, -4]\n"), "exp.yaml:2:9: scene.tile: sizes [4, -4] m must be positive");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  ground: {facet: -0.1}\n"),
             "exp.yaml:3:19: scene.ground.facet: -0.1 is outside [0.0001, 10000]");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  ground: {facet: abc}\n"),
             "exp.yaml:3:19: scene.ground.facet: expected a number, found 'abc'");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n"),
-            "exp.yaml:2:3: the scene is empty: give plants, random_leaves, mesh or ground");
+            "exp.yaml:2:3: the scene is empty: give plants, crowns, random_leaves, mesh or ground");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4\n"), "exp.yaml:3:1: YAML syntax: end of sequence flow not found");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  random_leaves: {count: 5, size: 0.1, layer: [1, 2], shape: hexagon}\n"),
             "exp.yaml:3:62: scene.random_leaves.shape: 'hexagon' is not a leaf shape (disc, square, triangle)");

@@ -1,0 +1,219 @@
+#include <sylva/experiment/crowns_file.hpp>
+
+#include <fmt/format.h>
+
+#include <sylva/crowns/paper_scheme.hpp>
+#include <sylva/crowns/porous_caster.hpp>
+#include <sylva/experiment/experiment.hpp>
+#include <sylva/plants/placement.hpp>
+
+namespace sylva {
+namespace {
+
+std::vector<Vec3> read_positions(YamlMap& e, const Tile& tile) {
+  std::vector<Vec3> at;
+  if (e.has("positions")) {
+    const YAML::Node list = e.node()["positions"];
+    if (!list.IsSequence()) e.fail("positions", "expected a list of [x, y] pairs in metres");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].IsSequence() || list[i].size() != 2)
+        throw InputError(e.where("positions"), fmt::format("{}.positions[{}]: expected [x, y]", e.path(), i));
+      at.push_back(tile.wrap({list[i][0].as<double>(), list[i][1].as<double>(), 0.0}));
+    }
+    e.mark_read("positions");
+    return at;
+  }
+  std::size_t count = 0;
+  if (e.has("count") && e.has("density")) e.fail("density", "give count or density, not both");
+  if (e.has("density")) count = std::size_t(std::llround(e.get_number("density", 0, 1e3) * tile.area()));
+  else {
+    const long long c = e.get<long long>("count");
+    if (c < 0 || c > 1'000'000) e.fail("count", fmt::format("{} is outside [0, 10^6]", c));
+    count = std::size_t(c);
+  }
+  const std::string placement = e.get_or<std::string>("placement", "random");
+  const std::uint64_t seed = std::uint64_t(e.get_or<long long>("seed", 1));
+  if (placement == "grid") return grid_positions(tile, count, 0.0);
+  if (placement != "random") e.fail("placement", fmt::format("'{}' is not random or grid", placement));
+  try {
+    return random_positions(tile, count, e.get_number_or("min_spacing", 0, 0, 1e4), seed, 0.0);
+  } catch (const InputError& err) {
+    if (err.where()) throw;
+    throw InputError(e.where(e.has("min_spacing") ? "min_spacing" : "count"), err.what());
+  }
+}
+
+// A positive size in metres; the message names the key and the value.
+double read_length(YamlMap& e, const std::string& key, double fallback, double lo_exclusive) {
+  if (!e.has(key)) return fallback;
+  const double v = e.get<double>(key);
+  if (!(v > lo_exclusive) || v > 1e4)
+    e.fail(key, fmt::format("{} m is {}", v, v <= lo_exclusive ? (lo_exclusive == 0 ? "not positive" : "too small") : "above 10^4 m"));
+  return v;
+}
+
+}  // namespace
+
+void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& report) {
+  auto set = std::make_shared<CrownSet>();
+  bool first = true;
+  for (YamlMap& e : entries) {
+    CrownScheme scheme = CrownScheme::porous;
+    if (e.has("scheme")) {
+      try {
+        scheme = crown_scheme_from_name(e.get<std::string>("scheme"));
+      } catch (const InputError& err) {
+        if (err.where()) throw;
+        e.fail("scheme", err.what());
+      }
+    }
+    if (!first && scheme != set->scheme)
+      e.fail("scheme", fmt::format("'{}' differs from the first entry's '{}': one scheme per scene", crown_scheme_name(scheme),
+                                   crown_scheme_name(set->scheme)));
+    set->scheme = scheme;
+    if (e.has("components")) {
+      YamlMap c = e.map("components");
+      CrownComponents& n = set->components;
+      n.leaf = c.get_or<std::string>("leaf", n.leaf);
+      n.bark = c.get_or<std::string>("bark", n.bark);
+      n.transmitted = c.get_or<std::string>("transmitted", n.transmitted);
+      n.absorbed = c.get_or<std::string>("absorbed", n.absorbed);
+      n.shaded_soil = c.get_or<std::string>("shaded_soil", n.shaded_soil);
+      c.finish({"leaf", "bark", "transmitted", "absorbed", "shaded_soil"});
+    }
+    first = false;
+
+    CrownSpec proto;
+    if (e.has("facets")) {
+      const auto f = e.get_numbers("facets", 2);
+      if (f[0] < 2 || f[0] > 1000 || f[0] != std::floor(f[0]))
+        e.fail("facets", fmt::format("rings {} is not a whole number in [2, 1000]", f[0]));
+      if (f[1] < 3 || f[1] > 1000 || f[1] != std::floor(f[1]))
+        e.fail("facets", fmt::format("segments {} is not a whole number in [3, 1000]", f[1]));
+      proto.rings = int(f[0]);
+      proto.segments = int(f[1]);
+    }
+    if (e.has("trunk_radius")) {
+      const double r = e.get<double>("trunk_radius");
+      if (!(r >= 0) || r > 100) e.fail("trunk_radius", fmt::format("{} m is {}", r, r < 0 ? "negative" : "above 100 m"));
+      proto.trunk_radius = r;
+    }
+    proto.trunk_sides = int(e.get_number_or("trunk_sides", proto.trunk_sides, 3, 1000));
+    if (e.has("lad")) {
+      try {
+        proto.lad = LeafAngleDistribution::named(e.get<std::string>("lad"));
+      } catch (const InputError& err) {
+        if (err.where()) throw;
+        e.fail("lad", err.what());
+      }
+    }
+
+    if (e.has("from")) {
+      const std::string from = e.get<std::string>("from");
+      if (from != "plants") e.fail("from", fmt::format("'{}' is not plants", from));
+      for (const char* k : {"count", "density", "positions", "height", "crown_base", "vertical_radius",
+                            "horizontal_radius", "lai", "leaf_area", "favd"})
+        if (e.has(k)) e.fail(k, "the trees' sizes and leaf area come from the plants with `from: plants`");
+      e.finish({"from", "scheme", "components", "facets", "trunk_radius", "trunk_sides", "lad"});
+      std::vector<PlantReport> trees;
+      std::string leaf_component = "leaf";
+      for (const SceneReport::Kind& k : report.kinds) {
+        trees.insert(trees.end(), k.plants.begin(), k.plants.end());
+        leaf_component = k.leaf_component;
+      }
+      if (trees.empty()) e.fail("from", "there are no plants to simplify: put `plants:` entries in the scene");
+      std::size_t tree_patches = 0;
+      for (const PlantReport& t : trees) tree_patches += t.end_patch - t.first_patch;
+      if (tree_patches != scene.patch_count())
+        e.fail("from", "`from: plants` needs a scene of plants only (no random_leaves, mesh or understory)");
+      ConversionReport conv;
+      const auto specs = simplify_trees(scene, trees, leaf_component, proto, &conv);
+      set->components.leaf = leaf_component;
+      scene = Scene(scene.tile());
+      for (const CrownSpec& s : specs) set->add(scene, s);
+      report.kinds.clear();
+      report.lines.push_back(fmt::format(
+          "simplified {} trees: {} patches -> {} ({:.1f} times fewer), leaf area {:.4f} -> {:.4f} m^2", trees.size(),
+          conv.realistic_patches, conv.simplified_patches, conv.reduction(), conv.realistic_leaf_area,
+          conv.simplified_leaf_area));
+      continue;
+    }
+
+    const std::vector<Vec3> at = read_positions(e, scene.tile());
+    proto.height = read_length(e, "height", proto.height, 0);
+    if (e.has("crown_base") && e.has("vertical_radius")) e.fail("vertical_radius", "give crown_base or vertical_radius, not both");
+    if (e.has("crown_base")) {
+      const double b = e.get<double>("crown_base");
+      if (!(b >= 0) || !(b < proto.height))
+        e.fail("crown_base", fmt::format("{} m is outside [0, height = {} m)", b, proto.height));
+      proto.crown_base = b;
+    } else if (e.has("vertical_radius")) {
+      const double v = read_length(e, "vertical_radius", 1, 0);
+      if (!(2 * v <= proto.height))
+        e.fail("vertical_radius", fmt::format("{} m: the crown (2 x {} m) is taller than the tree ({} m)", v, v, proto.height));
+      proto.crown_base = proto.height - 2 * v;
+    } else if (!(proto.crown_base < proto.height)) {
+      e.fail("height", fmt::format("{} m is not above the default crown base {} m; give crown_base", proto.height, proto.crown_base));
+    }
+    proto.horizontal_radius = read_length(e, "horizontal_radius", proto.horizontal_radius, 0);
+    const int given = int(e.has("lai")) + int(e.has("leaf_area")) + int(e.has("favd"));
+    if (given != 1) e.fail(given ? "favd" : "lai", "give one of lai, leaf_area (m^2 per tree) or favd (m^2/m^3)");
+    const auto non_negative = [&](const char* key, double hi) {
+      const double v = e.get<double>(key);
+      if (!(v >= 0) || v > hi) e.fail(key, fmt::format("{} is {}", v, v < 0 ? "negative" : fmt::format("above {}", hi)));
+      return v;
+    };
+    if (e.has("lai")) {
+      const double lai = non_negative("lai", 100);
+      proto.leaf_area = at.empty() ? 0.0 : lai * scene.tile().area() / double(at.size());
+    } else if (e.has("leaf_area")) {
+      proto.leaf_area = non_negative("leaf_area", 1e6);
+    } else {
+      const double favd = non_negative("favd", 1e3);
+      EllipsoidShape shape;
+      shape.horizontal = proto.horizontal_radius;
+      shape.vertical = 0.5 * (proto.height - proto.crown_base);
+      shape.rings = proto.rings;
+      shape.segments = proto.segments;
+      proto.leaf_area = favd * Ellipsoid(shape).volume();
+    }
+    e.finish({"scheme", "components", "facets", "trunk_radius", "trunk_sides", "lad", "count", "density", "positions",
+              "placement", "min_spacing", "seed", "height", "crown_base", "vertical_radius", "horizontal_radius", "lai",
+              "leaf_area", "favd"});
+    for (const Vec3& p : at) {
+      CrownSpec s = proto;
+      s.base = p;
+      set->add(scene, s);
+    }
+    const Crown* c = set->size() ? &set->crowns().back() : nullptr;
+    report.lines.push_back(fmt::format(
+        "crowns ({}): {} trees, height {:g} m, crown base {:g} m, semi-axes {:g} m (horizontal) x {:g} m (vertical), "
+        "{} facets each, leaf area {:.3f} m^2 each, FAVD {:.4f} m^2/m^3",
+        crown_scheme_name(set->scheme), at.size(), proto.height, proto.crown_base, proto.horizontal_radius,
+        0.5 * (proto.height - proto.crown_base), proto.rings * proto.segments, proto.leaf_area, c ? c->favd : 0.0));
+  }
+  if (std::find(report.leaf_components.begin(), report.leaf_components.end(), set->components.leaf) ==
+      report.leaf_components.end())
+    report.leaf_components.push_back(set->components.leaf);
+  report.crowns = set;
+}
+
+void finish_crowns(Experiment& x) {
+  const auto& crowns = x.scene_report.crowns;
+  if (!crowns || crowns->scheme != CrownScheme::paper) return;
+  std::optional<ComponentId> ground;
+  if (!x.scene_report.ground_component.empty()) ground = x.scene.find_component(x.scene_report.ground_component);
+  const PaperSchemeReport r = apply_paper_scheme(x.scene, *crowns, x.light.sun_direction(), ground, x.seed);
+  x.scene_report.lines.push_back(fmt::format(
+      "paper scheme for the sun: {} sunlit leaf facets, {} transmitted, {} absorbed; {} shaded soil facets, {} sunlit",
+      r.sunlit, r.transmitted, r.absorbed, r.shaded_soil, r.sunlit_soil));
+}
+
+std::unique_ptr<RayCaster> make_experiment_caster(const Scene& scene, const SceneReport& report, std::uint64_t seed) {
+  auto caster = make_ray_caster(scene);
+  if (report.crowns && report.crowns->scheme == CrownScheme::porous && report.crowns->size())
+    return make_porous_caster(std::move(caster), scene, report.crowns, seed);
+  return caster;
+}
+
+}  // namespace sylva

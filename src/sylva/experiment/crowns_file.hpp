@@ -1,0 +1,28 @@
+#pragma once
+// The `crowns:` entries of a scene section (docs/experiment.md, "Simplified crowns"): simplified
+// ellipsoidal trees, given directly or converted from the realistic trees of the `plants:` entries.
+
+#include <memory>
+#include <vector>
+
+#include <sylva/crowns/crown.hpp>
+#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/yaml_input.hpp>
+#include <sylva/raycast/ray_caster.hpp>
+
+namespace sylva {
+
+struct Experiment;
+
+// Adds the trees of the `crowns:` entries to `scene`. An entry with `from: plants` replaces the trees
+// grown so far from `plants:` entries by simplified ones (same envelope, same leaf area): `scene` is
+// rebuilt without them. Records the crowns in report.crowns.
+void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& report);
+
+// After the whole experiment is read (the paper scheme needs the sun): labels the facets.
+void finish_crowns(Experiment& x);
+
+// The ray caster of an experiment's scene: porous crowns, if it has any, over the default caster.
+std::unique_ptr<RayCaster> make_experiment_caster(const Scene& scene, const SceneReport& report, std::uint64_t seed);
+
+}  // namespace sylva

@@ -1,0 +1,118 @@
+// `crowns:` entries of experiment files.
+
+#include <gtest/gtest.h>
+
+#include <sylva/core/error.hpp>
+#include <sylva/core/progress.hpp>
+#include <sylva/crowns/crown.hpp>
+#include <sylva/experiment/experiment.hpp>
+
+using namespace sylva;
+
+namespace {
+const bool quiet = (Progress::set_default_mode(ProgressMode::Quiet), true);
+
+std::string file(const std::string& crowns, const std::string& extra_materials = "") {
+  return R"(bands:
+  - {name: visible, nm: 550}
+  - {name: nir, nm: 860}
+materials:
+  leaf: {reflectance: [0.122, 0.5143], transmittance: [0.081, 0.4324]}
+  bark: {reflectance: [0.2, 0.5434]}
+  soil: {reflectance: [0.10775, 0.22015]}
+)" + extra_materials + R"(scene:
+  tile: [27, 27]
+  crowns:
+)" + crowns + R"(  ground: {facet: 0.5}
+)";
+}
+
+const std::string good = R"(    - count: 30
+      seed: 3
+      height: 9.2
+      crown_base: 4.7
+      horizontal_radius: 1.4
+      lai: 3.1
+      facets: [8, 16]
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_experiment(text, "simple.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(CrownsFile, BuildsTheStand) {
+  const Experiment x = parse_experiment(file(good), "simple.yaml");
+  ASSERT_TRUE(x.scene_report.crowns);
+  const CrownSet& set = *x.scene_report.crowns;
+  EXPECT_EQ(set.size(), 30u);
+  EXPECT_EQ(set.scheme, CrownScheme::porous);
+  EXPECT_NEAR(set.leaf_area() / 729.0, 3.1, 1e-9);
+  EXPECT_EQ(x.scene.patch_count(), 30u * 134u + 54u * 54u);
+  EXPECT_NEAR(set.crowns()[0].envelope.shape().vertical, 2.25, 1e-12);
+}
+
+TEST(CrownsFile, VerticalRadiusAndFavdInstead) {
+  const Experiment x = parse_experiment(file(R"(    - positions: [[0, 0]]
+      height: 9.2
+      vertical_radius: 2.25
+      favd: 0.5
+)"), "simple.yaml");
+  const Crown& c = x.scene_report.crowns->crowns()[0];
+  EXPECT_NEAR(c.favd, 0.5, 1e-12);
+  EXPECT_NEAR(c.envelope.shape().centre.z, 6.95, 1e-12);
+}
+
+TEST(CrownsFile, PaperSchemeLabelsForTheSun) {
+  const std::string mats = R"(  transmitted_leaf: {kind: leaf, reflectance: [0, 0], transmittance: [1, 1]}
+  absorbed_leaf: {reflectance: [0, 0]}
+  shaded_soil: {kind: ground, reflectance: [0, 0]}
+)";
+  std::string crowns = good + "      scheme: paper\n";
+  const Experiment x = parse_experiment(file(crowns, mats), "simple.yaml");
+  const auto shaded = x.scene.find_component("shaded_soil");
+  ASSERT_TRUE(shaded);
+  EXPECT_GT(x.scene.area(*shaded), 100.0);
+  EXPECT_GT(x.scene.area(*x.scene.find_component("absorbed_leaf")), 0.0);
+  // Without the scheme's materials the file is refused, naming the component.
+  EXPECT_NE(error_of(file(crowns)).find("transmitted_leaf"), std::string::npos) << error_of(file(crowns));
+}
+
+TEST(CrownsFile, BadValuesNameFileLineKeyAndValue) {
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    return error_of(file(s));
+  };
+  std::string e = with("horizontal_radius: 1.4", "horizontal_radius: -1.4");
+  EXPECT_NE(e.find("simple.yaml:15:"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.crowns[0].horizontal_radius"), std::string::npos) << e;
+  EXPECT_NE(e.find("-1.4 m is not positive"), std::string::npos) << e;
+
+  e = with("lai: 3.1", "favd: -0.2");
+  EXPECT_NE(e.find("simple.yaml:16:"), std::string::npos) << e;
+  EXPECT_NE(e.find("favd: -0.2 is negative"), std::string::npos) << e;
+
+  e = with("facets: [8, 16]", "scheme: opaque");
+  EXPECT_NE(e.find("simple.yaml:17:"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.crowns[0].scheme: 'opaque' is not a crown scheme (porous, paper)"), std::string::npos) << e;
+
+  e = with("crown_base: 4.7", "crown_base: 9.5");
+  EXPECT_NE(e.find("crown_base: 9.5 m is outside [0, height = 9.2 m)"), std::string::npos) << e;
+
+  e = with("seed: 3", "sede: 3");
+  EXPECT_NE(e.find("unknown key 'scene.crowns[0].sede'"), std::string::npos) << e;
+
+  e = with("lai: 3.1", "lai: 3.1\n      leaf_area: 20");
+  EXPECT_NE(e.find("give one of lai, leaf_area"), std::string::npos) << e;
+}
+
+TEST(CrownsFile, FromPlantsNeedsPlants) {
+  const std::string e = error_of(file("    - from: plants\n"));
+  EXPECT_NE(e.find("there are no plants to simplify"), std::string::npos) << e;
+}

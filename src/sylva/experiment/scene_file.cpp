@@ -7,6 +7,7 @@
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/plants/placement.hpp>
 #include <sylva/plants/structure.hpp>
+#include <sylva/scene/leaf_cloud.hpp>
 #include <sylva/scene/ground.hpp>
 #include <sylva/scene/mesh_io.hpp>
 #include <sylva/scene/random_canopy.hpp>
@@ -224,6 +225,29 @@ Scene build_scene(YamlMap m, SceneReport* report) {
                      p.shape == LeafShape::disc ? "disc" : (p.shape == LeafShape::square ? "square" : "triangle"),
                      p.leaf_size, p.z_bottom, p.z_top));
   }
+  if (m.has("leaf_clouds")) {
+    for (YamlMap e : m.maps("leaf_clouds")) {
+      const std::string leaves_name = e.get<std::string>("leaves"), crowns_name = e.get<std::string>("crowns");
+      const std::string comp = e.get_or<std::string>("component", "leaf");
+      e.finish({"leaves", "crowns", "component"});
+      std::vector<Disc> leaves;
+      std::vector<Vec3> at;
+      try {
+        leaves = read_leaf_cloud(e.resolve_path(leaves_name));
+      } catch (const IoError& err) {
+        throw InputError(e.where("leaves"), err.what());
+      }
+      try {
+        at = read_positions(e.resolve_path(crowns_name));
+      } catch (const IoError& err) {
+        throw InputError(e.where("crowns"), err.what());
+      }
+      scene.add_disc_cloud(leaves, at, scene.add_component(comp));
+      if (report) report->leaf_components.push_back(comp);
+      note(fmt::format("leaf cloud {}: {} disc leaves at each of {} crowns of {} ({} patches, ray cast as instances)",
+                       leaves_name, leaves.size(), at.size(), crowns_name, leaves.size() * at.size()));
+    }
+  }
   if (m.has("mesh")) {
     YamlMap o = m.map("mesh");
     const std::string file = o.get<std::string>("file");
@@ -253,7 +277,7 @@ Scene build_scene(YamlMap m, SceneReport* report) {
     if (report) report->ground_component = comp;
     note(fmt::format("ground: {} facets of {} m at z = {} m", n, facet, z));
   }
-  m.finish({"tile", "random_leaves", "mesh", "plants", "understory", "crowns", "ground"});
+  m.finish({"tile", "random_leaves", "leaf_clouds", "mesh", "plants", "understory", "crowns", "ground"});
   if (scene.patch_count() == 0) throw InputError(m.where(), "the scene is empty: give plants, crowns, random_leaves, mesh or ground");
   return scene;
 }

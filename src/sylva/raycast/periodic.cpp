@@ -28,6 +28,7 @@ class PeriodicRayCaster final : public RayCaster {
 
   const RayCasterOptions& options() const override { return m_options; }
   std::size_t primitive_count() const override { return m_backend->primitive_count(); }
+  std::size_t memory_bytes() const override { return m_backend->memory_bytes(); }
 
   Hit intersect(const Ray& ray) const override {
     Hit hit;

@@ -39,8 +39,11 @@ class RayCaster {
   virtual void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const;
 
   virtual const RayCasterOptions& options() const = 0;
-  // Primitives in the acceleration structure, the images of wall-crossing geometry included.
+  // Primitives in the acceleration structure, the images of wall-crossing geometry included (an
+  // instanced leaf cloud counts all its instances' leaves, although it is stored once).
   virtual std::size_t primitive_count() const = 0;
+  // Bytes held by the acceleration structures and geometry copies (0 when the caster cannot tell).
+  virtual std::size_t memory_bytes() const { return 0; }
 };
 
 // The default (Embree) ray caster over a scene. The scene must outlive it and must not change.

@@ -33,6 +33,8 @@ class SegmentCaster {
   virtual bool intersect(const Vec3& origin, const Vec3& dir, double tfar, const Exclusion& ex, SegmentHit& hit) const = 0;
   virtual bool occluded(const Vec3& origin, const Vec3& dir, double tfar, const Exclusion& ex) const = 0;
   virtual std::size_t primitive_count() const = 0;
+  // Bytes the back end holds for its acceleration structures and geometry copies (0 if unknown).
+  virtual std::size_t memory_bytes() const { return 0; }
 };
 
 }  // namespace sylva

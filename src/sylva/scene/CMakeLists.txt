@@ -4,6 +4,7 @@ add_library(sylva_scene
   mesh_io.cpp
   ground.cpp
   random_canopy.cpp
+  leaf_cloud.cpp
 )
 target_link_libraries(sylva_scene PUBLIC sylva::core PRIVATE sylva_warnings)
 add_library(sylva::scene ALIAS sylva_scene)

@@ -191,6 +191,30 @@ PatchId Scene::add_disc(const Vec3& centre, const Vec3& normal, double radius, C
   return id;
 }
 
+std::size_t Scene::add_disc_cloud(std::span<const Disc> leaves, std::span<const Vec3> origins, ComponentId component) {
+  if (leaves.empty()) throw InputError("a leaf cloud has no leaves");
+  if (origins.empty()) throw InputError("a leaf cloud has no positions to stand at");
+  if (m_discs.size() + leaves.size() * origins.size() > std::size_t(no_index) - 1)
+    throw LimitError(fmt::format("{} leaves at {} positions exceed the 32-bit disc index", leaves.size(), origins.size()));
+  DiscCloud c;
+  c.first_disc = std::uint32_t(m_discs.size());
+  c.leaves = std::uint32_t(leaves.size());
+  c.origins.assign(origins.begin(), origins.end());
+  m_discs.reserve(m_discs.size() + leaves.size() * origins.size());
+  m_patches.reserve(m_patches.size() + leaves.size() * origins.size());
+  for (std::size_t k = 0; k < origins.size(); ++k)
+    for (std::size_t j = 0; j < leaves.size(); ++j) {
+      const Disc& d = leaves[j];
+      try {
+        add_disc(origins[k] + Vec3(d.centre), Vec3(d.normal), d.radius, component);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("leaf {} of the cloud at position {}: {}", j + 1, k + 1, e.what()));
+      }
+    }
+  m_clouds.push_back(std::move(c));
+  return m_clouds.size() - 1;
+}
+
 PatchId Scene::add_mesh(std::span<const Vec3> vertices, std::span<const std::array<std::uint32_t, 3>> triangles,
                         ComponentId component, OrganId organ) {
   if (component >= m_components.size()) throw InputError(fmt::format("component id {} is not defined", component));

@@ -70,6 +70,18 @@ class Scene {
   std::span<const Triangle> triangles() const { return m_triangles; }
   std::span<const Vec3f> triangle_normals() const { return m_triangle_normals; }
   std::span<const Disc> discs() const { return m_discs; }
+
+  // Disc leaves repeated at several places, as a RAMI leaf cloud instanced at its crowns: leaf j of
+  // instance k is the disc first_disc + k * leaves + j, a patch of its own (its own radiosity), centred at
+  // origins[k] + local centre j. Ray casting keeps one copy of the cloud's geometry and instances it.
+  struct DiscCloud {
+    std::uint32_t first_disc = 0, leaves = 0;
+    std::vector<Vec3> origins;  // m
+  };
+  // `leaves` in the cloud's own frame (centres relative to the origin, m); returns the cloud's index.
+  // Throws InputError for a degenerate leaf (zero radius or normal, non-finite values), naming it.
+  std::size_t add_disc_cloud(std::span<const Disc> leaves, std::span<const Vec3> origins, ComponentId component);
+  std::span<const DiscCloud> disc_clouds() const { return m_clouds; }
   std::span<const std::uint32_t> outlines() const { return m_outlines; }
 
   // Total one-sided area of a component, m^2.
@@ -103,6 +115,7 @@ class Scene {
   std::vector<Vec3f> m_triangle_normals;
   std::vector<float> m_triangle_areas;
   std::vector<Disc> m_discs;
+  std::vector<DiscCloud> m_clouds;
   std::vector<std::uint32_t> m_outlines;
 };
 

@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <sylva/core/angles.hpp>
+#include <sylva/core/error.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/experiment/scene_file.hpp>
@@ -132,4 +135,40 @@ TEST(PlantScene, GrassGapFractionFollowsBeersLaw) {
     const double se = std::sqrt(expected * (1 - expected) / n);
     EXPECT_NEAR(measured, expected, std::max(0.02 * expected, 3 * se)) << "zenith " << z << " G " << g;
   }
+}
+
+TEST(PlantScene, LeafCloudsFromFilesAreInstancedAtTheirCrowns) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sylva_leaf_cloud_test";
+  fs::create_directories(dir);
+  {
+    std::ofstream l(dir / "leaves.txt");
+    l << "# R Xc Yc Zc Dx Dy Dz\n0.1 0 0 0 0 0 1\n0.1 0.3 0 0.1 0 1 0\n0.05 -0.2 0.1 -0.1 1 0 1\n";
+    std::ofstream c(dir / "crowns.txt");
+    c << "0 0 2\n1 1 3\n-1 0.5 2.5\n";
+    std::ofstream bad(dir / "bad.txt");
+    bad << "0.1 0 0 0 0 0 1\n0.1 0 0\n";
+  }
+  const std::string tile = "  tile: [4, 4]\n";
+  const auto scene_in = [&](const std::string& leaves) {
+    const std::string text = "scene:\n" + tile + "  leaf_clouds:\n    - {leaves: " + leaves + ", crowns: crowns.txt, component: needle}\n";
+    return build_scene(YamlMap::load_string(text, (dir / "exp.yaml").string()).map("scene"));
+  };
+  const Scene s = scene_in("leaves.txt");
+  ASSERT_EQ(s.patch_count(), 9u);
+  ASSERT_EQ(s.disc_clouds().size(), 1u);
+  EXPECT_NEAR(s.area(*s.find_component("needle")), 3 * (2 * pi * 0.01 + pi * 0.0025), 1e-6);
+  EXPECT_NEAR(s.discs()[3].centre.z, 3.0f, 1e-6);  // first leaf of the second crown
+  auto error_of = [&](const std::string& leaves) {
+    try {
+      scene_in(leaves);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of("bad.txt"), (dir / "bad.txt").string() + ":2: 3 numbers, expected 7 (R Xc Yc Zc Dx Dy Dz)");
+  EXPECT_NE(error_of("missing.txt").find("exp.yaml:4:"), std::string::npos) << error_of("missing.txt");
+  EXPECT_NE(error_of("missing.txt").find("cannot open"), std::string::npos);
+  fs::remove_all(dir);
 }

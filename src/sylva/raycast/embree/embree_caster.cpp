@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -15,10 +16,17 @@ namespace sylva::embree {
 namespace {
 
 constexpr unsigned geom_triangles = 0, geom_ghost_triangles = 1, geom_discs = 2, geom_ghost_discs = 3;
+constexpr unsigned geom_first_instance = 4;  // then one Embree instance per leaf-cloud instance and image
 
 // An image of a primitive in a neighbouring tile: which primitive, and by how many tiles it is shifted.
 struct Ghost {
   std::uint32_t source;
+  std::int16_t dx, dy;
+};
+
+// An instance of a leaf cloud (or its image in a neighbouring tile): its first disc, and the shift.
+struct CloudInstance {
+  std::uint32_t first_disc;
   std::int16_t dx, dy;
 };
 
@@ -40,6 +48,10 @@ struct Caster final : SegmentCaster {
   RTCScene scene = nullptr;
   const Scene* source = nullptr;
   std::vector<Ghost> ghost_triangles, ghost_discs;
+  std::vector<std::uint32_t> flat_discs;      // disc of each primitive of geom_discs
+  std::vector<CloudInstance> cloud_instances; // by Embree geometry id - geom_first_instance
+  std::vector<RTCScene> cloud_scenes;
+  std::atomic<std::int64_t> embree_bytes{0};
   // Compact copies of what a hit needs, so that resolving one costs one small random read.
   std::vector<PatchId> triangle_patch, disc_patch;
   std::vector<std::uint8_t> patch_planar;
@@ -47,6 +59,7 @@ struct Caster final : SegmentCaster {
 
   ~Caster() override {
     if (scene) rtcReleaseScene(scene);
+    for (RTCScene c : cloud_scenes) rtcReleaseScene(c);
     if (device) rtcReleaseDevice(device);
   }
 
@@ -56,8 +69,16 @@ struct Caster final : SegmentCaster {
   }
 
   // Patch, triangle and disc of an Embree hit, and the tile offset of the instance hit.
-  void resolve(unsigned geom, unsigned prim, SegmentHit& h, int& dx, int& dy) const {
+  void resolve(unsigned inst, unsigned geom, unsigned prim, SegmentHit& h, int& dx, int& dy) const {
     dx = dy = 0;
+    if (inst != RTC_INVALID_GEOMETRY_ID) {
+      const CloudInstance& ci = cloud_instances[inst - geom_first_instance];
+      h.disc = ci.first_disc + prim;
+      dx = ci.dx;
+      dy = ci.dy;
+      h.patch = disc_patch[h.disc];
+      return;
+    }
     switch (geom) {
       case geom_triangles:
         h.triangle = prim;
@@ -68,7 +89,7 @@ struct Caster final : SegmentCaster {
         dy = ghost_triangles[prim].dy;
         break;
       case geom_discs:
-        h.disc = prim;
+        h.disc = flat_discs[prim];
         break;
       default:
         h.disc = ghost_discs[prim].source;
@@ -79,10 +100,10 @@ struct Caster final : SegmentCaster {
     h.patch = h.triangle != no_index ? triangle_patch[h.triangle] : disc_patch[h.disc];
   }
 
-  bool excluded(unsigned geom, unsigned prim, const Exclusion& ex) const {
+  bool excluded(unsigned inst, unsigned geom, unsigned prim, const Exclusion& ex) const {
     SegmentHit h;
     int dx, dy;
-    resolve(geom, prim, h, dx, dy);
+    resolve(inst, geom, prim, h, dx, dy);
     if (h.patch != ex.patch || dx != ex.dx || dy != ex.dy) return false;
     return patch_planar[h.patch] || h.triangle == ex.triangle;
   }
@@ -93,7 +114,8 @@ struct Caster final : SegmentCaster {
       if (args->valid[i] == 0) continue;
       const unsigned geom = RTCHitN_geomID(args->hit, args->N, i);
       const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-      if (ctx->caster->excluded(geom, prim, ctx->ex)) args->valid[i] = 0;
+      const unsigned inst = RTCHitN_instID(args->hit, args->N, i, 0);
+      if (ctx->caster->excluded(inst, geom, prim, ctx->ex)) args->valid[i] = 0;
     }
   }
 
@@ -133,7 +155,7 @@ struct Caster final : SegmentCaster {
     hit = SegmentHit{};
     hit.t = rh.ray.tfar;
     hit.ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};  // Embree: cross(v1 - v0, v2 - v0), or the disc's normal
-    resolve(rh.hit.geomID, rh.hit.primID, hit, hit.dx, hit.dy);
+    resolve(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, hit, hit.dx, hit.dy);
     return true;
   }
 
@@ -146,7 +168,37 @@ struct Caster final : SegmentCaster {
   }
 
   std::size_t primitive_count() const override { return primitives; }
+  std::size_t memory_bytes() const override { return std::size_t(std::max<std::int64_t>(0, embree_bytes.load())); }
 };
+
+bool count_bytes(void* user, ssize_t bytes, bool) {
+  static_cast<Caster*>(user)->embree_bytes += std::int64_t(bytes);
+  return true;
+}
+
+// The clouds whose instances are still exact copies of their first one (nothing moved or scaled their
+// leaves since), so that one Embree copy can stand for all of them.
+std::vector<std::uint8_t> instanceable(const Scene& s) {
+  std::vector<std::uint8_t> ok(s.disc_clouds().size(), 1);
+  const auto discs = s.discs();
+  for (std::size_t c = 0; c < ok.size(); ++c) {
+    const Scene::DiscCloud& cl = s.disc_clouds()[c];
+    for (std::size_t k = 1; k < cl.origins.size() && ok[c]; ++k) {
+      const Vec3 shift = cl.origins[k] - cl.origins[0];
+      for (std::uint32_t j = 0; j < cl.leaves; ++j) {
+        const Disc& a = discs[cl.first_disc + j];
+        const Disc& b = discs[cl.first_disc + k * cl.leaves + j];
+        const double tol = 1e-5 * (1 + length(Vec3(b.centre)));
+        if (length(Vec3(b.centre) - Vec3(a.centre) - shift) > tol || length(Vec3(b.normal) - Vec3(a.normal)) > 1e-6 ||
+            std::abs(b.radius - a.radius) > 1e-6 * a.radius) {
+          ok[c] = 0;
+          break;
+        }
+      }
+    }
+  }
+  return ok;
+}
 
 // Offsets (i, j), in whole tiles, that bring a box [lo, hi] to overlap the tile.
 template <typename Fn>
@@ -172,6 +224,7 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
   c->device = rtcNewDevice(nullptr);
   if (!c->device) throw InternalError(fmt::format("Embree could not start (error {})", int(rtcGetDeviceError(nullptr))));
   rtcSetDeviceErrorFunction(c->device, device_error, nullptr);
+  rtcSetDeviceMemoryMonitorFunction(c->device, count_bytes, c.get());
   c->scene = rtcNewScene(c->device);
   rtcSetSceneFlags(c->scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcSetSceneBuildQuality(c->scene, RTC_BUILD_QUALITY_MEDIUM);
@@ -242,32 +295,47 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
     }
   }
 
-  auto add_discs = [&](const std::vector<Ghost>* ghosts, unsigned id) {
-    const std::size_t n = ghosts ? ghosts->size() : discs.size();
-    if (n == 0) return;
+  // Discs of clouds that are still exact copies go in once, as instances; all others one by one.
+  const std::vector<std::uint8_t> cloud_ok = instanceable(s);
+  std::vector<std::uint8_t> in_cloud(discs.size(), 0);
+  for (std::size_t k = 0; k < cloud_ok.size(); ++k)
+    if (cloud_ok[k]) {
+      const Scene::DiscCloud& cl = s.disc_clouds()[k];
+      std::fill_n(in_cloud.begin() + cl.first_disc, std::size_t(cl.leaves) * cl.origins.size(), std::uint8_t(1));
+    }
+  for (std::uint32_t k = 0; k < discs.size(); ++k)
+    if (!in_cloud[k]) c->flat_discs.push_back(k);
+
+  // Disc geometry from a list of (disc, shift) pairs; `local` subtracts an origin (a cloud's own frame).
+  auto disc_geometry = [&](std::size_t n, auto&& disc_at, const Vec3& local) {
     RTCGeometry g = rtcNewGeometry(c->device, RTC_GEOMETRY_TYPE_ORIENTED_DISC_POINT);
     auto* vb = static_cast<float*>(
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), n));
     auto* nb = static_cast<float*>(
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), n));
     for (std::size_t k = 0; k < n; ++k) {
-      const Disc& d = ghosts ? discs[(*ghosts)[k].source] : discs[k];
-      const float ox = ghosts ? float((*ghosts)[k].dx * tile.size_x()) : 0.0f;
-      const float oy = ghosts ? float((*ghosts)[k].dy * tile.size_y()) : 0.0f;
-      vb[4 * k] = d.centre.x + ox;
-      vb[4 * k + 1] = d.centre.y + oy;
-      vb[4 * k + 2] = d.centre.z;
+      const auto [d, ox, oy] = disc_at(k);
+      vb[4 * k] = float(double(d.centre.x) + ox - local.x);
+      vb[4 * k + 1] = float(double(d.centre.y) + oy - local.y);
+      vb[4 * k + 2] = float(double(d.centre.z) - local.z);
       vb[4 * k + 3] = d.radius;
       nb[3 * k] = d.normal.x;
       nb[3 * k + 1] = d.normal.y;
       nb[3 * k + 2] = d.normal.z;
     }
-    attach(g, id);
-    c->primitives += n;
+    return g;
   };
-  add_discs(nullptr, geom_discs);
+  struct Placed {
+    const Disc& d;
+    double ox, oy;
+  };
+  if (!c->flat_discs.empty()) {
+    attach(disc_geometry(c->flat_discs.size(), [&](std::size_t k) { return Placed{discs[c->flat_discs[k]], 0.0, 0.0}; }, Vec3{}),
+           geom_discs);
+    c->primitives += c->flat_discs.size();
+  }
   if (periodic) {
-    for (std::uint32_t k = 0; k < discs.size(); ++k) {
+    for (std::uint32_t k : c->flat_discs) {
       const Disc& d = discs[k];
       const Vec3 n(d.normal);
       const double r = d.radius;
@@ -275,7 +343,56 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
       for_each_image(tile, Vec3(d.centre) - e, Vec3(d.centre) + e,
                      [&](int i, int j) { c->ghost_discs.push_back({k, std::int16_t(i), std::int16_t(j)}); });
     }
-    add_discs(&c->ghost_discs, geom_ghost_discs);
+    if (!c->ghost_discs.empty()) {
+      attach(disc_geometry(c->ghost_discs.size(), [&](std::size_t k) {
+        const Ghost& gh = c->ghost_discs[k];
+        return Placed{discs[gh.source], gh.dx * tile.size_x(), gh.dy * tile.size_y()};
+      }, Vec3{}), geom_ghost_discs);
+      c->primitives += c->ghost_discs.size();
+    }
+  }
+
+  // Each cloud: one Embree scene of its leaves in its own frame, instanced at every position and, in a
+  // periodic scene, at the images of the positions whose leaves cross the tile walls.
+  unsigned next_geom = geom_first_instance;
+  for (std::size_t k = 0; k < cloud_ok.size(); ++k) {
+    if (!cloud_ok[k]) continue;
+    const Scene::DiscCloud& cl = s.disc_clouds()[k];
+    RTCScene cs = rtcNewScene(c->device);
+    rtcSetSceneFlags(cs, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    rtcSetSceneBuildQuality(cs, RTC_BUILD_QUALITY_HIGH);
+    c->cloud_scenes.push_back(cs);
+    const Vec3 o0 = cl.origins[0];
+    RTCGeometry g = disc_geometry(cl.leaves, [&](std::size_t j) { return Placed{discs[cl.first_disc + j], 0.0, 0.0}; }, o0);
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(cs, g, 0);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(cs);
+    c->check("building a leaf cloud");
+    const double big = std::numeric_limits<double>::infinity();
+    Vec3 lo{big, big, big}, hi{-big, -big, -big};
+    for (std::uint32_t j = 0; j < cl.leaves; ++j) {
+      const Disc& d = discs[cl.first_disc + j];
+      const Vec3 r{d.radius, d.radius, d.radius};
+      lo = min(lo, Vec3(d.centre) - r - o0);
+      hi = max(hi, Vec3(d.centre) + r - o0);
+    }
+    for (std::size_t m = 0; m < cl.origins.size(); ++m) {
+      const Vec3 at = cl.origins[m];
+      auto place = [&](int i, int j) {
+        RTCGeometry inst = rtcNewGeometry(c->device, RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(inst, cs);
+        // Column-major 3x4 affine map: a translation to the position (and its image).
+        const float xfm[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, float(at.x + i * tile.size_x()), float(at.y + j * tile.size_y()),
+                               float(at.z)};
+        rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+        attach(inst, next_geom++);
+        c->cloud_instances.push_back({cl.first_disc + std::uint32_t(m) * cl.leaves, std::int16_t(i), std::int16_t(j)});
+        c->primitives += cl.leaves;
+      };
+      place(0, 0);
+      if (periodic) for_each_image(tile, lo + at, hi + at, place);
+    }
   }
 
   rtcCommitScene(c->scene);

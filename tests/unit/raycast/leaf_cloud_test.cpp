@@ -1,0 +1,138 @@
+// Instanced leaf clouds: the same hits as the same leaves stored one by one, in a fraction of the memory.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <sylva/core/error.hpp>
+#include <sylva/core/rng.hpp>
+#include <sylva/core/sampling.hpp>
+#include <sylva/raycast/ray_caster.hpp>
+#include <sylva/scene/ground.hpp>
+#include <sylva/scene/leaf_cloud.hpp>
+
+using namespace sylva;
+
+namespace {
+
+// A spherical cloud of `n` randomly oriented discs of radius r within radius R of its centre.
+std::vector<Disc> sphere_cloud(int n, double R, double r, std::uint64_t seed) {
+  Rng rng(seed, 0);
+  std::vector<Disc> out;
+  while (int(out.size()) < n) {
+    const Vec3 p{R * (2 * rng.uniform() - 1), R * (2 * rng.uniform() - 1), R * (2 * rng.uniform() - 1)};
+    if (length(p) > R) continue;
+    const Vec3 nrm = sample_uniform_sphere(rng.uniform(), rng.uniform());
+    out.push_back({Vec3f(p), Vec3f(nrm), float(r), no_patch});
+  }
+  return out;
+}
+
+// The cloud at the positions, once as an instanced cloud and once leaf by leaf.
+struct Pair {
+  Scene instanced{Tile::centred(6, 6)}, flat{Tile::centred(6, 6)};
+};
+
+Pair make_scenes(const std::vector<Disc>& cloud, const std::vector<Vec3>& at) {
+  Pair p;
+  for (Scene* s : {&p.instanced, &p.flat}) add_ground(*s, s->add_component("soil"), 0.5);
+  const ComponentId li = p.instanced.add_component("leaf"), lf = p.flat.add_component("leaf");
+  p.instanced.add_disc_cloud(cloud, at, li);
+  for (const Vec3& o : at)
+    for (const Disc& d : cloud) p.flat.add_disc(o + Vec3(d.centre), Vec3(d.normal), d.radius, lf);
+  return p;
+}
+
+}  // namespace
+
+TEST(LeafCloud, InstancedHitsEqualTheLeavesStoredOneByOne) {
+  // Five crowns, two of them across the tile's walls (their images must be hit too).
+  const auto cloud = sphere_cloud(3000, 1.0, 0.05, 3);
+  const std::vector<Vec3> at = {{0, 0, 2}, {-2.9, 0.5, 2.2}, {1.5, 2.8, 1.8}, {-1.5, -1.5, 2.5}, {2.0, -0.5, 3.0}};
+  const Pair p = make_scenes(cloud, at);
+  ASSERT_EQ(p.instanced.patch_count(), p.flat.patch_count());
+  const auto a = make_ray_caster(p.instanced), b = make_ray_caster(p.flat);
+  Rng rng(11, 0);
+  int hits = 0, leaf_hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Ray r;
+    r.origin = {6 * rng.uniform() - 3, 6 * rng.uniform() - 3, 5.0};
+    r.direction = sample_uniform_sphere(rng.uniform(), rng.uniform());
+    if (r.direction.z > 0) r.direction.z = -r.direction.z;
+    const Hit ha = a->intersect(r), hb = b->intersect(r);
+    ASSERT_EQ(ha.kind, hb.kind) << i;
+    if (!ha.hit()) continue;
+    ++hits;
+    leaf_hits += ha.patch >= p.flat.patch_count() - cloud.size() * at.size();
+    ASSERT_EQ(ha.patch, hb.patch) << i;
+    ASSERT_NEAR(ha.distance, hb.distance, 1e-4) << i;
+    ASSERT_EQ(ha.image_dx, hb.image_dx) << i;
+    ASSERT_EQ(ha.image_dy, hb.image_dy) << i;
+    // Leaving the hit must not meet the same leaf again, in either.
+    const Ray out = Ray::leaving(ha.surface_point(), -r.direction);
+    const Hit back = a->intersect(out);
+    ASSERT_FALSE(back.hit() && back.patch == ha.patch && back.image_dx == ha.image_dx && back.image_dy == ha.image_dy) << i;
+    ASSERT_EQ(a->occluded(out), b->occluded(out)) << i;
+  }
+  EXPECT_GT(leaf_hits, 2000);
+  EXPECT_GT(hits, 15000);
+}
+
+TEST(LeafCloud, InstancesAreStoredOnce) {
+  // 20 instances of 5,000 leaves: Embree's memory must stay well below the leaf-by-leaf build.
+  const auto cloud = sphere_cloud(5000, 0.8, 0.04, 5);
+  std::vector<Vec3> at;
+  for (int i = 0; i < 20; ++i) at.push_back({-2.5 + 0.25 * i, -2.0 + 0.2 * i, 2.0});
+  const Pair p = make_scenes(cloud, at);
+  const auto a = make_ray_caster(p.instanced), b = make_ray_caster(p.flat);
+  ASSERT_GT(b->memory_bytes(), 0u);
+  std::printf("Embree memory for 20 x 5,000 leaves: instanced %.1f MB, leaf by leaf %.1f MB\n", a->memory_bytes() / 1e6,
+              b->memory_bytes() / 1e6);
+  EXPECT_LT(a->memory_bytes() * 5, b->memory_bytes()) << a->memory_bytes() << " vs " << b->memory_bytes();
+}
+
+TEST(LeafCloud, ChangedInstancesFallBackToSingleLeaves) {
+  // Moving one leaf of one instance breaks the copy: that cloud is then cast leaf by leaf, still right.
+  const auto cloud = sphere_cloud(500, 0.5, 0.05, 7);
+  Pair p = make_scenes(cloud, {{0, 0, 2}, {1.5, 1.5, 2}});
+  const PatchId moved = PatchId(p.instanced.patch_count() - 1);
+  p.instanced.map_patch(moved, [](const Vec3& v) { return v + Vec3{0, 0, 0.2}; });
+  p.flat.map_patch(moved, [](const Vec3& v) { return v + Vec3{0, 0, 0.2}; });
+  const auto a = make_ray_caster(p.instanced), b = make_ray_caster(p.flat);
+  Rng rng(13, 0);
+  for (int i = 0; i < 5000; ++i) {
+    Ray r;
+    r.origin = {6 * rng.uniform() - 3, 6 * rng.uniform() - 3, 5.0};
+    r.direction = normalize(Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, -1});
+    const Hit ha = a->intersect(r), hb = b->intersect(r);
+    ASSERT_EQ(ha.patch, hb.patch) << i;
+  }
+}
+
+TEST(LeafCloud, FilesAreReadAndBadLinesNamed) {
+  std::istringstream good("# R Xc Yc Zc Dx Dy Dz\n0.1 0 0 0 0 0 2\n\n0.05, 1, 2, 3, 1, 0, 0  # a comment\n");
+  const auto leaves = read_leaf_cloud(good, "leaves.txt");
+  ASSERT_EQ(leaves.size(), 2u);
+  EXPECT_FLOAT_EQ(leaves[0].normal.z, 1.0f);
+  EXPECT_FLOAT_EQ(leaves[1].centre.z, 3.0f);
+  auto msg = [](const std::string& text, bool positions) {
+    std::istringstream in(text);
+    try {
+      if (positions) read_positions(in, "crowns.txt");
+      else read_leaf_cloud(in, "leaves.txt");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(msg("0.1 0 0 0 0 0 1\n0.1 0 0 0 0 1\n", false), "leaves.txt:2: 6 numbers, expected 7 (R Xc Yc Zc Dx Dy Dz)");
+  EXPECT_EQ(msg("0.1 0 0 x 0 0 1\n", false), "leaves.txt:1:9: 'x' is not a number");
+  EXPECT_EQ(msg("0.1 0 0 nan 0 0 1\n", false), "leaves.txt:1:9: nan is not finite");
+  EXPECT_EQ(msg("0 0 0 0 0 0 1\n", false), "leaves.txt:1: leaf radius 0 is not positive");
+  EXPECT_EQ(msg("0.1 0 0 0 0 0 0\n", false), "leaves.txt:1: leaf normal (0, 0, 0) has no direction");
+  EXPECT_EQ(msg("# nothing\n", false), "leaves.txt: the leaf cloud has no leaves");
+  EXPECT_EQ(msg("1 2\n", true), "crowns.txt:1: 2 numbers, expected 3 (x y z)");
+  EXPECT_EQ(msg("", true), "crowns.txt: the positions file has no positions");
+}

@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
       p.y_label = "BRF";
       p.marker_x = 45;
       p.marker_label = "sun";
-      p.series = {series("sylva, porous crowns", porous.at(band)), series("sylva, paper's scheme (Table 2)", table2.at(band)),
-                  series("GOMS, Table 3", ref), series("GOMS, the scene's structure", gomsm.at(band))};
+      p.series = {series("porous", porous.at(band)), series("Table 2 scheme", table2.at(band)),
+                  series("GOMS T3", ref), series("GOMS matched", gomsm.at(band))};
       sylva::write_plot(p, out / ("simplified-27m-" + band + ".png"));
       for (const auto& [name, run] : {std::pair{"porous", &porous}, std::pair{"Table 2 scheme", &table2}}) {
         const Error a = compare(run->at(band), ref), b = compare(run->at(band), gomsm.at(band));
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
         p.y_label = "BRF";
         p.marker_x = 45;
         p.marker_label = "sun";
-        p.series = {series("realistic trees", ref), series("simplified porous crowns", simple.at(band))};
+        p.series = {series("realistic", ref), series("simplified", simple.at(band))};
         sylva::write_plot(p, out / ("simplified-aspen-" + band + ".png"));
       }
     }

@@ -48,6 +48,7 @@ class PorousCaster final : public RayCaster {
 
   const RayCasterOptions& options() const override { return m_base->options(); }
   std::size_t primitive_count() const override { return m_base->primitive_count(); }
+  std::size_t memory_bytes() const override { return m_base->memory_bytes(); }
 
   Hit intersect(const Ray& ray) const override {
     const std::uint64_t h = hash_ray(m_seed, ray);

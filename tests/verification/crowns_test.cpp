@@ -118,6 +118,43 @@ TEST(PorousCrown, LightFromInsideStaysInside) {
   }
 }
 
+TEST(PorousCrown, LightFromAnOverlappingCrownCrossesTheOtherWithItsGap) {
+  // Two overlapping crowns: light leaving a facet of one that lies inside the other passes the other's far
+  // side with the gap of the other's whole chord behind that point, as light coming the other way would.
+  Scene scene(Tile::centred(20, 20));
+  auto set = std::make_shared<CrownSet>();
+  for (double x : {0.0, 1.0}) {
+    CrownSpec s;
+    s.base = {x, 0, 0};
+    s.leaf_area = 12;
+    s.trunk_radius = 0;
+    set->add(scene, s);
+  }
+  const auto caster = make_porous_caster(make_ray_caster(scene, {.periodic = false}), scene, set, 2);
+  const Crown& a = set->crowns()[0];
+  const Crown& b = set->crowns()[1];
+  // A facet of crown 0 on its east side, inside crown 1.
+  PatchId f = no_patch;
+  for (PatchId p = a.first_facet; p < a.end_facet && f == no_patch; ++p)
+    if (scene.patch(p).normal.x > 0.9 && b.envelope.contains(scene.patch(p).centroid)) f = p;
+  ASSERT_NE(f, no_patch);
+  const SurfacePoint sp = scene.sample_point(f, 0.5, 0.5);
+  const Vec3 d = sp.normal;  // out of crown 0, east through crown 1
+  const double behind = a.envelope.exit_distance(sp.position, -d);
+  const double ahead = b.envelope.exit_distance(sp.position, d), whole = b.envelope.chord(sp.position, d);
+  ASSERT_GT(whole, ahead + 0.1);
+  const int n = 40000;
+  int out = 0;
+  for (int k = 0; k < n; ++k) {
+    SurfacePoint q = sp;
+    q.position.y += 1e-7 * (k % 400);
+    q.position.z += 1e-7 * (k / 400);
+    out += !caster->intersect(Ray::leaving(q, d)).hit();
+  }
+  // Escapes crown 0's facet (rule 3), then crosses crown 1's whole chord.
+  EXPECT_NEAR(double(out) / n, (1 - a.gap(d, behind)) * b.gap(d, whole), 4 * std::sqrt(0.25 / n) + 2e-3);
+}
+
 TEST(PorousCrown, EmissionOfAnOuterSideIsWeightedByWhatItWouldIntercept) {
   // A ray leaving a facet's outer side along d escapes with 1 - P(chord behind along -d), else it is
   // returned to the facet's front.

@@ -106,6 +106,8 @@ class PorousCaster final : public RayCaster {
     double travelled = 0;
     std::uint32_t wraps = 0;
     Grants grants;
+    const auto origin_crown =
+        ray.exclude_patch != no_patch ? m_crowns->crown_of_facet(ray.exclude_patch) : std::optional<std::uint32_t>{};
     for (;; ++k) {
       Hit hit = m_base->intersect(r);
       const auto c = hit.hit() ? m_crowns->crown_of_facet(hit.patch) : std::nullopt;
@@ -117,8 +119,14 @@ class PorousCaster final : public RayCaster {
           const double s = crown.envelope.exit_distance(x, d);
           pass = uniform(h, k) < crown.gap(d, s);
           if (pass) grants.add(*c);
+        } else if (grants.take(*c)) {
+          pass = true;
+        } else if (origin_crown && *origin_crown == *c) {
+          pass = false;  // light transmitted into the crown never leaves through its gaps
         } else {
-          pass = grants.take(*c);  // light from inside the crown never leaves through its gaps
+          // The ray started inside this crown on something else (a facet of an overlapping crown): light
+          // the other way would have entered here and crossed the crown's whole chord.
+          pass = uniform(h, k) < crown.gap(d, crown.envelope.exit_distance(x, -d));
         }
       }
       if (!pass || k > 100000) {

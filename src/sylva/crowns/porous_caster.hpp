@@ -9,10 +9,12 @@
 //   - A ray meeting a facet from outside (its front) would cross the chord s from that point to where its
 //     line leaves the envelope; it passes with P = exp(-G FAVD s), and then also passes the facet where it
 //     leaves; otherwise it stops on the facet it met (and scatters there with the leaf optics).
-//   - A ray meeting a facet from inside (its back) without having passed in started inside the crown
-//     (light transmitted into it): it stops there. Light inside a crown is scattered again by it, never
-//     let out through its gaps, so a view from outside, which sees only the outer sides and what lies
-//     beyond the gaps, accounts for all the light that leaves.
+//   - A ray meeting a facet from inside (its back) without having passed in started inside the crown.
+//     If it left a facet of that crown (light transmitted into it), it stops there: light inside a crown
+//     is scattered again by it, never let out through its gaps, so a view from outside, which sees only
+//     the outer sides and what lies beyond the gaps, accounts for all the light that leaves. If it left
+//     something else inside the crown (a facet of an overlapping crown), it passes with P along the
+//     crown's whole chord behind the point, as light going the other way would have.
 //   - A ray leaving a facet's outer side (the facet's emission) escapes with a(d) = 1 - exp(-G FAVD s), s
 //     the chord behind the facet along -d, and otherwise returns to the facet it left (intersect() reports
 //     that facet's front): by reciprocity a facet that intercepts light arriving along -d with probability

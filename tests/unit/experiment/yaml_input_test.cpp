@@ -36,7 +36,7 @@ TEST(SceneFile, BuildsRandomLeavesAndGround) {
 
 TEST(SceneFile, ErrorsNameFileLineKeyAndValue) {
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  tyle: 3\n"),
-            "exp.yaml:3:3: unknown key 'scene.tyle' in scene (known keys: tile, random_leaves, mesh, plants, understory, crowns, ground)");
+            "exp.yaml:3:3: unknown key 'scene.tyle' in scene (known keys: tile, random_leaves, leaf_clouds, mesh, plants, understory, crowns, ground)");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, -4]\n"), "exp.yaml:2:9: scene.tile: sizes [4, -4] m must be positive");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  ground: {facet: -0.1}\n"),
             "exp.yaml:3:19: scene.ground.facet: -0.1 is outside [0.0001, 10000]");

@@ -1,0 +1,56 @@
+#include <sylva/scene/patch_values.hpp>
+
+#include <fmt/format.h>
+
+#include <sylva/core/atomic_file.hpp>
+#include <sylva/scene/mesh_io.hpp>
+
+namespace sylva {
+
+void write_patch_values_csv(const Scene& scene, const PatchValues& v, const std::filesystem::path& path) {
+  const BandSet& bands = *v.bands;
+  AtomicFile file(path);
+  std::string buf = "patch,component,plant,organ,area_m2,sunlit_fraction";
+  for (const Band& b : bands) buf += fmt::format(",h_front_{0},h_back_{0},absorbed_{0}", b.name);
+  buf += "\n";
+  const auto id = [](std::uint32_t x) { return x == no_index ? std::string("") : std::to_string(x); };
+  for (std::size_t i = 0; i < scene.patch_count(); ++i) {
+    const auto p = PatchId(i);
+    const Patch& patch = scene.patch(p);
+    fmt::format_to(std::back_inserter(buf), "{},{},{},{},{:.7g},{:.5g}", i, scene.component_name(patch.component),
+                   id(patch.organ.plant), id(patch.organ.index), patch.area, v.sunlit[i]);
+    for (std::size_t b = 0; b < bands.size(); ++b)
+      fmt::format_to(std::back_inserter(buf), ",{:.7g},{:.7g},{:.7g}", v.irradiance(p, Side::front, b),
+                     v.irradiance(p, Side::back, b), v.absorbed(p, b));
+    buf += "\n";
+    if (buf.size() > (1u << 20)) {
+      file.stream() << buf;
+      buf.clear();
+    }
+  }
+  file.stream() << buf;
+  file.commit();
+}
+
+void write_patch_values_ply(const Scene& scene, const PatchValues& v, const std::filesystem::path& path) {
+  const std::size_t n = scene.patch_count();
+  std::vector<PatchAttribute> attrs;
+  attrs.push_back({"sunlit_fraction", std::vector<float>(v.sunlit.begin(), v.sunlit.end())});
+  for (std::size_t b = 0; b < v.bands->size(); ++b) {
+    const std::string& name = (*v.bands)[b].name;
+    PatchAttribute hf{"h_front_" + name, std::vector<float>(n)};
+    PatchAttribute hb{"h_back_" + name, std::vector<float>(n)};
+    PatchAttribute ab{"absorbed_" + name, std::vector<float>(n)};
+    for (std::size_t i = 0; i < n; ++i) {
+      hf.values[i] = float(v.irradiance(PatchId(i), Side::front, b));
+      hb.values[i] = float(v.irradiance(PatchId(i), Side::back, b));
+      ab.values[i] = float(v.absorbed(PatchId(i), b));
+    }
+    attrs.push_back(std::move(hf));
+    attrs.push_back(std::move(hb));
+    attrs.push_back(std::move(ab));
+  }
+  write_ply(scene, path, {}, attrs);
+}
+
+}  // namespace sylva

@@ -1,7 +1,9 @@
 add_library(sylva_core
   atomic_file.cpp
+  cancel.cpp
   error.cpp
   progress.cpp
+  resources.cpp
   parallel.cpp
   spectral.cpp
 )

@@ -8,6 +8,7 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
+#include <sylva/core/cancel.hpp>
 #include <sylva/core/error.hpp>
 
 namespace sylva {
@@ -32,14 +33,21 @@ void parallel_for_chunks(std::size_t n, std::size_t grain,
   if (n == 0) return;
   if (grain == 0) grain = 1;
   const std::size_t chunks = (n + grain - 1) / grain;
+  // Every chunk starts with a look at the cancellation flag: an interrupted run stops within one chunk.
   if (chunks == 1 || thread_count() == 1) {
-    for (std::size_t c = 0; c < chunks; ++c) fn(c * grain, std::min(n, (c + 1) * grain), c);
+    for (std::size_t c = 0; c < chunks; ++c) {
+      throw_if_cancelled();
+      fn(c * grain, std::min(n, (c + 1) * grain), c);
+    }
     return;
   }
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, chunks, 1),
       [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t c = r.begin(); c != r.end(); ++c) fn(c * grain, std::min(n, (c + 1) * grain), c);
+        for (std::size_t c = r.begin(); c != r.end(); ++c) {
+          throw_if_cancelled();
+          fn(c * grain, std::min(n, (c + 1) * grain), c);
+        }
       },
       tbb::simple_partitioner());
 }

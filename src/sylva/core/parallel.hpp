@@ -14,7 +14,8 @@ int thread_count();
 
 // Runs fn(begin, end, chunk) for consecutive chunks [begin, end) of [0, n), each of `grain` items
 // (the last may be shorter), chunk = begin / grain. Chunks run concurrently, in any order.
-// The first exception thrown by fn is rethrown here after the loop stops.
+// The first exception thrown by fn is rethrown here after the loop stops. A pending cancellation
+// (core/cancel.hpp) throws Cancelled before the next chunk starts.
 void parallel_for_chunks(std::size_t n, std::size_t grain,
                          const std::function<void(std::size_t, std::size_t, std::size_t)>& fn);
 

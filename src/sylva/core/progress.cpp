@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/cancel.hpp>
+
 namespace sylva {
 namespace {
 std::atomic<ProgressMode> g_default_mode{ProgressMode::Auto};
@@ -33,6 +35,7 @@ Progress::~Progress() {
 
 void Progress::add(std::uint64_t n) {
   m_count.fetch_add(n, std::memory_order_relaxed);
+  throw_if_cancelled(m_label.c_str());
   if (m_mode == ProgressMode::Quiet) return;
   const auto now = Clock::now();
   const double since = std::chrono::duration<double>(now - m_last).count();

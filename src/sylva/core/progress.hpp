@@ -3,7 +3,8 @@
 //  - on a terminal, a live bar with the rate and the time left, redrawn at most 10 times a second;
 //  - elsewhere (a log file, CI), a plain line every few seconds and one at the end;
 //  - nothing at all in quiet mode (the CLI's --quiet).
-// add() is thread-safe and cheap: call it once per chunk of work, not per ray.
+// add() is thread-safe and cheap: call it once per chunk of work, not per ray. It throws Cancelled
+// (core/cancel.hpp) when an interruption is pending, naming this reporter's label.
 
 #include <atomic>
 #include <chrono>

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/resources.hpp>
+
 namespace sylva {
 namespace {
 SourceLocation location(const std::string& file, const YAML::Mark& m) {
@@ -36,11 +38,7 @@ YamlMap YamlMap::load_string(const std::string& text, const std::string& name) {
 }
 
 YamlMap YamlMap::load_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw IoError(fmt::format("cannot open '{}'", file.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_string(ss.str(), file.string());
+  return load_string(read_text_file(file, 16.0), file.string());  // the YAML tree takes many times the text
 }
 
 bool YamlMap::has(const std::string& key) const { return bool(m_node[key]); }

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/resources.hpp>
 #include <sylva/lsystem/scanner.hpp>
 
 namespace sylva::lsystem {
@@ -545,12 +546,8 @@ Grammar parse_grammar(std::string_view text, const std::string& file, const Pars
 }
 
 Grammar load_grammar(const std::filesystem::path& path, const ParseOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(fmt::format("cannot open '{}'", path.string()));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw IoError(fmt::format("cannot read '{}'", path.string()));
-  return parse_grammar(ss.str(), path.string(), options);
+  // A regular file of a size that fits in memory (not /dev/zero, not a 2 GB file by mistake).
+  return parse_grammar(read_text_file(path, 4.0), path.string(), options);
 }
 
 }  // namespace sylva::lsystem

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <sylva/core/error.hpp>
+#include <sylva/core/resources.hpp>
 
 namespace sylva {
 
@@ -17,6 +18,8 @@ std::size_t add_ground(Scene& scene, ComponentId component, double facet_size, d
   const std::size_t nx = std::max<std::size_t>(1, cells(t.size_x())), ny = std::max<std::size_t>(1, cells(t.size_y()));
   if (double(nx) * double(ny) > 1e8)
     throw InputError(fmt::format("ground facet size {} m gives {} x {} facets, above the limit of 10^8", facet_size, nx, ny));
+  // A quad patch, its two triangles, four vertices and its share of the ray-casting structure.
+  check_memory(std::uint64_t(nx * ny) * 600, fmt::format("a ground of {} x {} facets of {} m", nx, ny, facet_size));
   for (std::size_t j = 0; j < ny; ++j) {
     const double ya = t.y0 + j * facet_size, yb = std::min(t.y1, t.y0 + (j + 1) * facet_size);
     for (std::size_t i = 0; i < nx; ++i) {

@@ -10,6 +10,7 @@
 #include <sylva/core/angles.hpp>
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/core/error.hpp>
+#include <sylva/core/resources.hpp>
 
 namespace sylva {
 namespace {
@@ -221,6 +222,8 @@ ObjImportReport read_obj(std::istream& in, const std::string& name, Scene& scene
 }
 
 ObjImportReport read_obj(const std::filesystem::path& path, Scene& scene, const ObjImportOptions& options) {
+  // The text, its vertices and the patches made of them: a few times the file's size.
+  check_input_file(path, 4.0);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("cannot open '{}': {}", path.string(), std::strerror(errno)));
   return read_obj(in, path.string(), scene, options);

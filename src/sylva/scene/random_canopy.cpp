@@ -6,6 +6,7 @@
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/error.hpp>
+#include <sylva/core/resources.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/scene/ground.hpp>
@@ -24,6 +25,8 @@ double leaf_area(LeafShape shape, double s) {
 Scene make_random_canopy(const RandomCanopyParams& p) {
   if (!(p.leaf_size > 0)) throw InputError(fmt::format("leaf size {} m is not positive", p.leaf_size));
   if (!(p.z_top >= p.z_bottom)) throw InputError(fmt::format("leaf layer [{}, {}] m is empty", p.z_bottom, p.z_top));
+  // A patch, its disc or triangles, and its share of the ray-casting structure.
+  check_memory(std::uint64_t(p.leaves) * (p.shape == LeafShape::disc ? 350 : 600), fmt::format("{} random leaves", p.leaves));
   Scene scene(p.tile);
   const ComponentId leaf = scene.add_component(p.leaf_component);
   Rng rng(p.seed, 0x6c656166);  // the leaves' own stream

@@ -120,7 +120,10 @@ class GrammarPlant final : public PlantModel {
 lsystem::ParseOptions defines_of(const std::string& model, const std::vector<ModelParameter>& table, const PlantSpec& spec) {
   lsystem::ParseOptions o;
   for (const ModelParameter& p : table) o.defines[p.define] = p.fallback;
-  for (const auto& [k, v] : spec.parameters) {
+  for (const auto& kv : spec.parameters) {
+    // Named copies, not a structured binding: the lambda uses k (clang 14 cannot capture bindings).
+    const std::string& k = kv.first;
+    const double v = kv.second;
     const auto it = std::find_if(table.begin(), table.end(), [&](const ModelParameter& p) { return k == p.name; });
     if (it == table.end()) {
       std::string names;

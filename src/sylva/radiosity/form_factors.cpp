@@ -20,7 +20,9 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
     throw InputError(fmt::format("rays per side {} is outside [1, 65535]", options.rays_per_side));
   const std::size_t sides = 2 * scene.patch_count();
   SYLVA_CHECK(emits.size() == sides, "{} emission flags for {} sides", emits.size(), sides);
-  const auto [nx, ny] = stratified_grid(options.rays_per_side);
+  // Plain ints, not a structured binding: lambdas below use them (clang 14 cannot capture bindings).
+  const std::pair<int, int> grid = stratified_grid(options.rays_per_side);
+  const int nx = grid.first, ny = grid.second;
   const int k = std::min(65535, nx * ny);
   if (sides > std::size_t(to_nothing) - 1) throw LimitError(fmt::format("{} patch sides exceed the 32-bit side index", sides));
 

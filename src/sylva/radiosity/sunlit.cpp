@@ -16,7 +16,9 @@ DirectSun compute_direct_sun(const Scene& scene, const RayCaster& caster, const 
   d.sunlit.assign(n, 0.0f);
   d.cos_front.assign(n, 0.0);
   d.cos_back.assign(n, 0.0);
-  const auto [nx, ny] = stratified_grid(samples);
+  // Plain ints, not a structured binding: lambdas below use them (clang 14 cannot capture bindings).
+  const std::pair<int, int> grid = stratified_grid(samples);
+  const int nx = grid.first, ny = grid.second;
   const int m = nx * ny;
   d.rays = std::uint64_t(n) * m;
   parallel_for_chunks(n, 128, [&](std::size_t begin, std::size_t end, std::size_t) {

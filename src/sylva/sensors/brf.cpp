@@ -40,7 +40,9 @@ std::vector<BrfView> compute_brf(const Scene& scene, const RayCaster& caster, co
   const Bounds box = scene.bounds();
   const double z_top = box.empty() ? 1.0 : box.hi.z + 1.0;
   const int per_batch = (o.rays_per_view + o.batches - 1) / o.batches;
-  const auto [nx, ny] = stratified_grid(per_batch);
+  // Plain ints, not a structured binding: lambdas below use them (clang 14 cannot capture bindings).
+  const std::pair<int, int> grid = stratified_grid(per_batch);
+  const int nx = grid.first, ny = grid.second;
   const std::size_t tasks = views.size() * std::size_t(o.batches);
   std::vector<Accum> acc(tasks, Accum(nb));
   std::vector<int> rays_done(tasks, 0);

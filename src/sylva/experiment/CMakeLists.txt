@@ -6,6 +6,7 @@ add_library(sylva_experiment
   plot.cpp
   run.cpp
   compare.cpp
+  estimate.cpp
   sweep.cpp
   structure_report.cpp
 )

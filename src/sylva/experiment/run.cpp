@@ -7,8 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include <sylva/core/atomic_file.hpp>
+#include <sylva/core/cancel.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/experiment/crowns_file.hpp>
+#include <sylva/experiment/estimate.hpp>
 #include <sylva/experiment/plot.hpp>
 #include <sylva/photon/compare.hpp>
 #include <sylva/photon/patch_results.hpp>
@@ -130,7 +132,24 @@ void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const s
   write_text(path, s);
 }
 
+std::vector<std::string> planned_outputs(const Experiment& x) {
+  std::vector<std::string> f{"brf.csv"};
+  if (x.solver != SolverKind::photon) f.insert(f.end(), {"fractions.csv"});
+  f.insert(f.end(), {"energy.csv", "patches.csv", "scene.ply"});
+  if (x.solver == SolverKind::both) {
+    f.insert(f.end(), {"brf_photon.csv", "energy_photon.csv", "patches_photon.csv", "compare.csv"});
+    if (x.view_layout == "plane") f.push_back("compare.png");
+  }
+  if (x.view_layout == "plane") f.insert(f.end(), {"brf.png", "brf.svg"});
+  else
+    for (const Band& b : x.bands) f.push_back(fmt::format("brf_polar_{}.png", b.name));
+  for (std::size_t i = 0; i < x.images.size(); ++i) f.push_back(fmt::format("image_{}_{}.png", i, x.images[i].band));
+  f.push_back("run.json");
+  return f;
+}
+
 RunResult run_experiment(const Experiment& x, const RunOptions& o) {
+  check_run_memory(x);  // refuse up front, before the folder is touched
   const auto t0 = Clock::now();
   prepare_folder(o.out, o.force);
   RunResult res;
@@ -160,7 +179,11 @@ RunResult run_experiment(const Experiment& x, const RunOptions& o) {
   }
 
   const auto& out = o.out;
-  auto wrote = [&](const std::filesystem::path& p) { res.files.push_back(p); };
+  // An interruption while the outputs are written stops between two files: those written are complete.
+  auto wrote = [&](const std::filesystem::path& p) {
+    res.files.push_back(p);
+    throw_if_cancelled("writing the outputs");
+  };
   write_brf_csv(x, res.brf, out / "brf.csv");
   wrote(out / "brf.csv");
   if (use_radiosity) {

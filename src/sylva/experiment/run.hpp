@@ -30,8 +30,13 @@ struct RunResult {
   std::vector<std::filesystem::path> files;  // written
 };
 
-// Throws InputError if the folder exists and is not empty without `force`.
+// Throws InputError if the folder exists and is not empty without `force`, LimitError before anything
+// is done if the run's memory estimate (experiment/estimate.hpp) exceeds the limit, and Cancelled when
+// interrupted (core/cancel.hpp): files written before then are complete, none is half-written.
 RunResult run_experiment(const Experiment& experiment, const RunOptions& options);
+
+// The names of the files run_experiment writes in its folder, in the order it writes them.
+std::vector<std::string> planned_outputs(const Experiment& experiment);
 
 // The BRF table of a run: band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple.
 void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& path);

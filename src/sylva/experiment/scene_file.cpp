@@ -1,5 +1,7 @@
 #include <sylva/experiment/scene_file.hpp>
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include <sylva/core/rng.hpp>
@@ -95,7 +97,15 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (!list[i].IsSequence() || list[i].size() != 2)
         throw InputError(e.where("positions"), fmt::format("{}.positions[{}]: expected [x, y]", e.path(), i));
-      at.push_back(tile.wrap({list[i][0].as<double>(), list[i][1].as<double>(), z}));
+      double xy[2] = {0, 0};
+      for (std::size_t k = 0; k < 2; ++k) {
+        const YAML::Node n = list[i][k];
+        if (!n.IsScalar() || !YAML::convert<double>::decode(n, xy[k]) || !std::isfinite(xy[k]))
+          throw InputError(SourceLocation{e.file(), n.Mark().line + 1, n.Mark().column + 1},
+                           fmt::format("{}.positions[{}][{}]: expected a number, found '{}'", e.path(), i, k,
+                                       n.IsScalar() ? n.Scalar() : "a list or mapping"));
+      }
+      at.push_back(tile.wrap({xy[0], xy[1], z}));
     }
     e.mark_read("positions");
   } else {

@@ -1,0 +1,61 @@
+#include <sylva/experiment/estimate.hpp>
+
+#include <fmt/format.h>
+
+#include <sylva/core/progress.hpp>
+#include <sylva/core/resources.hpp>
+#include <sylva/core/sampling.hpp>
+
+namespace sylva {
+namespace {
+// Embree's BVH over triangles and user-geometry discs: about this many bytes per primitive
+// (measured order of magnitude for Embree 3's default build quality, with headroom).
+constexpr std::uint64_t bvh_bytes_per_primitive = 160;
+}  // namespace
+
+RunEstimate estimate_run(const Experiment& x) {
+  RunEstimate e;
+  const Scene& s = x.scene;
+  const std::uint64_t patches = s.patch_count(), sides = 2 * patches, bands = x.bands.size();
+  const std::uint64_t primitives = s.triangles().size() + s.discs().size();
+  e.scene_bytes = patches * sizeof(Patch) + s.triangles().size() * (sizeof(Triangle) + sizeof(Vec3f) + sizeof(float)) +
+                  s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
+                  s.outlines().size() * sizeof(std::uint32_t) + primitives * bvh_bytes_per_primitive;
+  if (x.solver != SolverKind::photon) {
+    const auto [nx, ny] = stratified_grid(x.radiosity.form_factors.rays_per_side);
+    const std::uint64_t k = std::min(65535, nx * ny);
+    // Every ray's target while casting, then the inverted lists of at most as many entries.
+    e.form_factor_bytes = sides * k * 2 * sizeof(std::uint32_t) + sides * (sizeof(std::uint64_t) + 3 * sizeof(std::uint16_t));
+    // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles.
+    e.solution_bytes = 8 * sides * bands * sizeof(double);
+    e.form_factor_rays = sides * k;
+    e.sun_rays = patches * std::uint64_t(x.radiosity.sun_samples);
+    e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray
+  }
+  if (x.solver != SolverKind::radiosity) {
+    e.photons = x.photon.traced();
+    // Per-batch tallies of every view (a few terms each) and component, per band, for the standard
+    // errors; fixed-point accumulators per patch side and band.
+    const std::uint64_t components = s.components().size();
+    e.photon_bytes = x.photon.batches() * (4 * std::uint64_t(x.views.size()) + 2 * components + 4) * bands * sizeof(double) +
+                     sides * bands * sizeof(std::int64_t) + patches * sizeof(std::int64_t);
+  }
+  return e;
+}
+
+std::string RunEstimate::summary(std::size_t patches) const {
+  std::string rays = fmt::format("{} rays", Progress::human(double(total_rays())));
+  if (photons) rays += fmt::format(", {} photons", Progress::human(double(photons)));
+  return fmt::format("estimate: {} patches, {} of memory (scene {}, form factors {}, solution {}), {}", patches,
+                     format_bytes(total_bytes()), format_bytes(scene_bytes), format_bytes(form_factor_bytes),
+                     format_bytes(solution_bytes + photon_bytes), rays);
+}
+
+void check_run_memory(const Experiment& x) {
+  const RunEstimate e = estimate_run(x);
+  check_memory(e.total_bytes(), fmt::format("the run ({}; form factors {} for {} patch sides x {} rays)",
+                                            e.summary(x.scene.patch_count()), format_bytes(e.form_factor_bytes),
+                                            2 * x.scene.patch_count(), x.radiosity.form_factors.rays_per_side));
+}
+
+}  // namespace sylva

@@ -1,0 +1,32 @@
+#pragma once
+// What a run will cost, estimated before it starts from the built scene and the experiment's settings:
+// memory (scene and ray-casting structure, form-factor hit lists, per-side radiosity arrays, photon
+// tallies) and rays. run_experiment() refuses a run whose estimate exceeds the memory limit
+// (core/resources.hpp); the CLI prints the estimate in its summary.
+
+#include <cstdint>
+#include <string>
+
+#include <sylva/experiment/experiment.hpp>
+
+namespace sylva {
+
+struct RunEstimate {
+  std::uint64_t scene_bytes = 0;         // patches, triangles, discs, and the ray caster's acceleration structure
+  std::uint64_t form_factor_bytes = 0;   // peak while the hit lists are built (per-ray targets and the lists)
+  std::uint64_t solution_bytes = 0;      // per-side, per-band arrays of the radiosity solution and its iteration
+  std::uint64_t photon_bytes = 0;        // photon tallies (per view, per patch side, per band and batch)
+  std::uint64_t form_factor_rays = 0, sun_rays = 0, brf_rays = 0, photons = 0;
+
+  std::uint64_t total_bytes() const { return scene_bytes + form_factor_bytes + solution_bytes + photon_bytes; }
+  std::uint64_t total_rays() const { return form_factor_rays + sun_rays + brf_rays; }
+  // "estimate: 12000 patches, 120.3 MB of memory (form factors 95.0 MB), 2.1M rays"
+  std::string summary(std::size_t patches) const;
+};
+
+RunEstimate estimate_run(const Experiment& experiment);
+
+// Throws LimitError with the estimate if it exceeds the memory limit (available memory or --max-memory).
+void check_run_memory(const Experiment& experiment);
+
+}  // namespace sylva

@@ -5,6 +5,7 @@ add_executable(sylva_cli
   cmd_scene.cpp
   cmd_lsystem.cpp
   cmd_goms.cpp
+  outputs.cpp
 )
 set_target_properties(sylva_cli PROPERTIES OUTPUT_NAME sylva)
 target_link_libraries(sylva_cli PRIVATE sylva::sylva CLI11::CLI11 sylva_warnings)

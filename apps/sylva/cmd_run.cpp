@@ -4,10 +4,12 @@
 
 #include <fmt/format.h>
 
+#include <sylva/experiment/estimate.hpp>
 #include <sylva/experiment/run.hpp>
 #include <sylva/experiment/sweep.hpp>
 
 #include "commands.hpp"
+#include "outputs.hpp"
 
 namespace sylva::cli {
 namespace {
@@ -26,17 +28,30 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--force", args->force, "Write into an existing, non-empty output folder");
   return {sub, [args, &global] {
             if (!read_sweep(args->file).empty()) {
-              const SweepResult r = run_sweep(args->file, {args->out, args->force});
+              SweepResult r;
+              watch_outputs(
+                  args->out, [] { return std::vector<std::string>{"brf.csv", "energy.csv", "run.json"}; },
+                  [&] { r = run_sweep(args->file, {args->out, args->force}); });
               fmt::print("sweep: {} runs, {} scenes built, {:.2f} s; wrote {} files in {}\n", r.runs, r.scenes_built,
                          r.seconds_total, r.files.size(), args->out);
               return;
             }
-            const Experiment x = load_experiment(args->file);
-            if (!global.quiet) {
-              for (const auto& l : x.scene_report.lines) fmt::print(stderr, "{}\n", l);
-              fmt::print(stderr, "scene: {} patches, {} bands, {} views\n", x.scene.patch_count(), x.bands.size(), x.views.size());
-            }
-            const RunResult r = run_experiment(x, {args->out, args->force});
+            std::optional<Experiment> loaded;
+            RunResult r;
+            watch_outputs(
+                args->out, [&] { return loaded ? planned_outputs(*loaded) : std::vector<std::string>{}; },
+                [&] {
+                  loaded = load_experiment(args->file);
+                  const Experiment& x = *loaded;
+                  if (!global.quiet) {
+                    for (const auto& l : x.scene_report.lines) fmt::print(stderr, "{}\n", l);
+                    fmt::print(stderr, "scene: {} patches, {} bands, {} views\n", x.scene.patch_count(), x.bands.size(),
+                               x.views.size());
+                  }
+                  fmt::print("{}\n", estimate_run(x).summary(x.scene.patch_count()));
+                  r = run_experiment(x, {args->out, args->force});
+                });
+            const Experiment& x = *loaded;
             const RadiositySolution& s = r.radiosity;
             if (x.solver == SolverKind::photon)
               fmt::print("photon tracing (the albedos below are its estimates)\n");

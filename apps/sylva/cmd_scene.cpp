@@ -12,6 +12,7 @@
 #include <sylva/sensors/scene_picture.hpp>
 
 #include "commands.hpp"
+#include "outputs.hpp"
 
 namespace sylva::cli {
 namespace {
@@ -36,6 +37,25 @@ void print_stats(const Scene& scene) {
   fmt::print("bounds: x [{:.3f}, {:.3f}] y [{:.3f}, {:.3f}] z [{:.3f}, {:.3f}] m\n", b.lo.x, b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z);
 }
 
+void build_and_write(const SceneArgs& args) {
+  SceneReport report;
+  const Scene scene = load_scene_file(args.file, &report);
+  for (const auto& l : report.lines) fmt::print("{}\n", l);
+  print_stats(scene);
+  const std::filesystem::path dir(args.out);
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"scene.obj", "scene.ply"})
+    if (!args.force && std::filesystem::exists(dir / name))
+      throw InputError(fmt::format("'{}' exists; use --force to overwrite it", (dir / name).string()));
+  write_obj(scene, dir / "scene.obj");
+  write_ply(scene, dir / "scene.ply");
+  write_structure_json(scene, report, dir / "structure.json");
+  const auto open = make_ray_caster(scene, {.periodic = false});
+  write_scene_picture(scene, *open, CameraView::oblique(scene), dir / "scene.png");
+  write_scene_picture(scene, *open, CameraView::top(scene), dir / "scene_top.png");
+  fmt::print("wrote scene.obj, scene.ply, structure.json, scene.png and scene_top.png in {}\n", dir.string());
+}
+
 }  // namespace
 
 Command add_scene_command(CLI::App& app, const GlobalOptions&) {
@@ -45,22 +65,10 @@ Command add_scene_command(CLI::App& app, const GlobalOptions&) {
   sub->add_option("-o,--output", args->out, "Output folder (default: out)");
   sub->add_flag("--force", args->force, "Overwrite scene.obj and scene.ply if they exist");
   return {sub, [args] {
-            SceneReport report;
-            const Scene scene = load_scene_file(args->file, &report);
-            for (const auto& l : report.lines) fmt::print("{}\n", l);
-            print_stats(scene);
-            const std::filesystem::path dir(args->out);
-            std::filesystem::create_directories(dir);
-            for (const char* name : {"scene.obj", "scene.ply"})
-              if (!args->force && std::filesystem::exists(dir / name))
-                throw InputError(fmt::format("'{}' exists; use --force to overwrite it", (dir / name).string()));
-            write_obj(scene, dir / "scene.obj");
-            write_ply(scene, dir / "scene.ply");
-            write_structure_json(scene, report, dir / "structure.json");
-            const auto open = make_ray_caster(scene, {.periodic = false});
-            write_scene_picture(scene, *open, CameraView::oblique(scene), dir / "scene.png");
-            write_scene_picture(scene, *open, CameraView::top(scene), dir / "scene_top.png");
-            fmt::print("wrote scene.obj, scene.ply, structure.json, scene.png and scene_top.png in {}\n", dir.string());
+            watch_outputs(
+                args->out,
+                [] { return std::vector<std::string>{"scene.obj", "scene.ply", "structure.json", "scene.png", "scene_top.png"}; },
+                [&] { build_and_write(*args); });
           }};
 }
 

@@ -28,3 +28,47 @@ add_test(NAME cli.exit_code_usage COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:s
 add_test(NAME cli.run_example
          COMMAND sylva_cli -q run ${PROJECT_SOURCE_DIR}/examples/random_canopy_brf.yaml -o ${out}/run --force)
 set_tests_properties(cli.run_example PROPERTIES PASS_REGULAR_EXPRESSION "converged.*nir +albedo 0\\.5[0-9]+.*wrote 10 files")
+
+# Interruptions, resource guards, bad input and determinism (docs/reliability.md).
+set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME cli.interrupt_run_sigint
+         COMMAND ${cli_dir}/interrupt.sh $<TARGET_FILE:sylva_cli> ${cli_dir}/long_run.yaml ${out}/interrupted_run INT 130 2)
+add_test(NAME cli.interrupt_sweep_sigterm
+         COMMAND ${cli_dir}/interrupt.sh $<TARGET_FILE:sylva_cli> ${cli_dir}/long_sweep.yaml ${out}/interrupted_sweep TERM 143 2)
+set_tests_properties(cli.interrupt_run_sigint cli.interrupt_sweep_sigterm PROPERTIES
+  PASS_REGULAR_EXPRESSION "interrupted cleanly" TIMEOUT 120)
+
+add_test(NAME cli.memory_cap
+         COMMAND sylva_cli -q --max-memory 5M run ${PROJECT_SOURCE_DIR}/examples/random_canopy_brf.yaml -o ${out}/capped --force)
+set_tests_properties(cli.memory_cap PROPERTIES PASS_REGULAR_EXPRESSION
+  "sylva: error: the run \\(estimate: .*\\) needs about [0-9.]+ MB of memory, more than the cap of 5\\.0 MB \\(--max-memory\\)")
+add_test(NAME cli.memory_cap_exit_code COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:sylva_cli>
+  -DARGS=--max-memory\;5M\;run\;${PROJECT_SOURCE_DIR}/examples/random_canopy_brf.yaml\;-o\;${out}/capped\;--force -DEXPECT=4
+  -P ${cli_dir}/exit_code.cmake)
+add_test(NAME cli.memory_cap_bad_size COMMAND sylva_cli --max-memory 4X scene ${cli_dir}/bad_key.yaml)
+set_tests_properties(cli.memory_cap_bad_size PROPERTIES PASS_REGULAR_EXPRESSION "sylva: error: '4X' is not a size \\(examples: 4G, 512M, 100k\\)")
+
+add_test(NAME cli.determinism COMMAND ${cli_dir}/determinism.sh $<TARGET_FILE:sylva_cli> ${cli_dir}/small_run.yaml ${out}/determinism)
+set_tests_properties(cli.determinism PROPERTIES PASS_REGULAR_EXPRESSION "identical: ")
+
+# One bad input file each: the message (file, line, column, key and value) and the exit code.
+function(sylva_bad_input name file code command regex)
+  add_test(NAME cli.bad.${name} COMMAND sylva_cli -q ${command} ${cli_dir}/bad/${file} -o ${out}/bad_${name} --force)
+  set_tests_properties(cli.bad.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+  add_test(NAME cli.bad.${name}_exit_code COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:sylva_cli>
+    -DARGS=-q\;${command}\;${cli_dir}/bad/${file}\;-o\;${out}/bad_${name}\;--force -DEXPECT=${code} -P ${cli_dir}/exit_code.cmake)
+endfunction()
+sylva_bad_input(rho_tau rho_tau.yaml 1 run
+  "sylva: error: .*rho_tau.yaml:7:9: materials.leaf: component 'leaf', band nir \\(867 nm\\): front reflectance 0.6 \\+ transmittance 0.43 = 1.03 is above 1")
+sylva_bad_input(negative_tile negative_tile.yaml 1 run "sylva: error: .*negative_tile.yaml:9:9: scene.tile: sizes \\[-1, 1\\] m must be positive")
+sylva_bad_input(sun_below_horizon sun_below_horizon.yaml 1 run "sylva: error: .*sun_below_horizon.yaml:12:15: sun.zenith: 91 is outside \\[0, 89\\]")
+sylva_bad_input(view_zenith_90 view_zenith_90.yaml 1 run "sylva: error: .*view_zenith_90.yaml:13:34: sensor.zenith.to: 90 is outside \\[-89.9, 89.9\\]")
+sylva_bad_input(empty_scene empty_scene.yaml 1 run "sylva: error: .*empty_scene.yaml:9:3: the scene is empty")
+sylva_bad_input(band_count band_count.yaml 1 run "sylva: error: .*band_count.yaml:6:23: materials.soil.reflectance: has 3 values for 2 bands \\(red, nir\\)")
+sylva_bad_input(wrong_type wrong_type.yaml 1 run "sylva: error: .*wrong_type.yaml:10:26: scene.random_leaves.count: expected a whole number, found 'many'")
+sylva_bad_input(obj_index obj_index.yaml 1 scene "sylva: error: .*index_out_of_range.obj:4: face vertex index 4 is out of range \\(the file has 3 vertices so far\\)")
+sylva_bad_input(obj_nan obj_nan.yaml 1 scene "sylva: error: .*nan.obj:2: vertex z inf is not finite")
+sylva_bad_input(obj_truncated obj_truncated.yaml 1 scene "sylva: error: .*truncated.obj:3: vertex z '' is not a number")
+sylva_bad_input(obj_degenerate obj_degenerate.yaml 0 scene "mesh degenerate.obj: 3 faces, 1 patches, 2 degenerate faces skipped")
+sylva_bad_input(mesh_device mesh_device.yaml 3 scene "sylva: error: cannot read '/dev/zero': not a regular file")
+sylva_bad_input(grammar_error grammar_error.yaml 1 scene "sylva: error: .*bad_syntax.lsys:3:15: found '\\)', expected an expression")

@@ -1,0 +1,15 @@
+# Fuzz targets (docs/reliability.md). With SYLVA_FUZZ=ON (clang, scripts/fuzz) they link libFuzzer;
+# otherwise each is built with a small driver that replays its corpus, registered as a test.
+option(SYLVA_FUZZ "Build the fuzz targets with libFuzzer (clang with -fsanitize=fuzzer-no-link; scripts/fuzz)" OFF)
+set(fuzz_targets experiment lsystem obj)
+foreach(t IN LISTS fuzz_targets)
+  if(SYLVA_FUZZ)
+    add_executable(fuzz_${t} fuzz_${t}.cpp)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp)
+    add_test(NAME fuzz.corpus.${t} COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+    set_tests_properties(fuzz.corpus.${t} PROPERTIES PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs")
+  endif()
+  target_link_libraries(fuzz_${t} PRIVATE sylva::sylva sylva_warnings)
+endforeach()

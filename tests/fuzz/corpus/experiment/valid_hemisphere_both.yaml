@@ -1,0 +1,16 @@
+seed: 2
+bands:
+  - {name: red, nm: 671}
+  - {name: nir, nm: 867}
+materials:
+  leaf: {reflectance: [0.07, 0.51], transmittance: [0.03, 0.43]}
+  soil: {reflectance: [0.19, 0.56]}
+scene:
+  tile: [1, 1]
+  random_leaves: {count: 20, shape: disc, size: 0.1, layer: [0.5, 1.0], seed: 3}
+  ground: {facet: 0.25}
+solver: both
+photon: {photons: 1024, photons_per_batch: 64}
+sensor: {hemisphere: {max_zenith: 60, zenith_step: 30, azimuth_step: 90}}
+images:
+  - {zenith: 10, azimuth: 0, width: 16, band: nir}

@@ -1,0 +1,2 @@
+bands: [{name: red, nm: 671}
+scene: {tile: [1, 1}

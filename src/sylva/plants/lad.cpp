@@ -149,10 +149,11 @@ double LeafAngleDistribution::mean_angle_deg() const {
 double projection_mean_over_azimuth(double tl, double tv) {
   const double c = std::cos(tl) * std::cos(tv);
   if (tl + tv <= half_pi + 1e-15) return c;
-  // Ross 1981: psi = cos tv cos tl [1 + (2/pi)(tan phi - phi)], phi = arccos(cot tv cot tl).
+  // Ross 1981: psi = cos tv cos tl [1 + (2/pi)(tan phi - phi)], phi = arccos(cot tv cot tl), written with
+  // cos tv cos tl tan phi = sin tv sin tl sin phi so that it stays exact as tv or tl reaches 90 degrees.
   const double x = std::clamp(1.0 / (std::tan(tv) * std::tan(tl)), -1.0, 1.0);
   const double phi = std::acos(x);
-  return c * (1 + 2 / pi * (std::tan(phi) - phi));
+  return c * (1 - 2 / pi * phi) + 2 / pi * std::sin(tv) * std::sin(tl) * std::sin(phi);
 }
 
 double LeafAngleDistribution::g_function(double tv) const {

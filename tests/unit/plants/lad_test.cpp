@@ -22,6 +22,19 @@ TEST(Lad, DeWitTypesHaveTheirKnownMeanAngles) {
   }
 }
 
+TEST(Lad, ProjectionIsExactAtGrazingViews) {
+  // At a horizontal view the mean projection of a leaf of inclination tl is (2/pi) sin tl (the mean of
+  // |sin tl cos(azimuth)|); erectophile G(90) is then (2/pi) E[sin tl].
+  for (double tl : {0.1, 0.5, 1.0, 1.5})
+    EXPECT_NEAR(projection_mean_over_azimuth(tl, pi / 2), 2 / pi * std::sin(tl), 1e-12) << tl;
+  const auto e = LeafAngleDistribution::named("erectophile");
+  double mean_sin = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) mean_sin += std::sin(e.inverse_cdf((i + 0.5) / n)) / n;
+  EXPECT_NEAR(e.g_function(pi / 2), 2 / pi * mean_sin, 1e-3);
+  EXPECT_NEAR(e.g_function(pi / 2), e.g_function(radians(89.99)), 1e-3);
+}
+
 TEST(Lad, GFunctionOfTheSphericalDistributionIsOneHalf) {
   const auto s = LeafAngleDistribution::named("spherical");
   for (double z : {0.0, 20.0, 45.0, 70.0, 89.0}) EXPECT_NEAR(s.g_function(radians(z)), 0.5, 1e-4) << z;

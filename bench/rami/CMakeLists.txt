@@ -1,0 +1,2 @@
+add_executable(rami_bench rami_bench.cpp)
+target_link_libraries(rami_bench PRIVATE sylva::sylva sylva_warnings)

@@ -2,6 +2,7 @@ add_library(sylva_experiment
   yaml_input.cpp
   scene_file.cpp
   crowns_file.cpp
+  placement_input.cpp
   experiment.cpp
   plot.cpp
   run.cpp

@@ -5,43 +5,11 @@
 #include <sylva/crowns/paper_scheme.hpp>
 #include <sylva/crowns/porous_caster.hpp>
 #include <sylva/experiment/experiment.hpp>
+#include <sylva/experiment/placement_input.hpp>
 #include <sylva/plants/placement.hpp>
 
 namespace sylva {
 namespace {
-
-std::vector<Vec3> read_positions(YamlMap& e, const Tile& tile) {
-  std::vector<Vec3> at;
-  if (e.has("positions")) {
-    const YAML::Node list = e.node()["positions"];
-    if (!list.IsSequence()) e.fail("positions", "expected a list of [x, y] pairs in metres");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].IsSequence() || list[i].size() != 2)
-        throw InputError(e.where("positions"), fmt::format("{}.positions[{}]: expected [x, y]", e.path(), i));
-      at.push_back(tile.wrap({list[i][0].as<double>(), list[i][1].as<double>(), 0.0}));
-    }
-    e.mark_read("positions");
-    return at;
-  }
-  std::size_t count = 0;
-  if (e.has("count") && e.has("density")) e.fail("density", "give count or density, not both");
-  if (e.has("density")) count = std::size_t(std::llround(e.get_number("density", 0, 1e3) * tile.area()));
-  else {
-    const long long c = e.get<long long>("count");
-    if (c < 0 || c > 1'000'000) e.fail("count", fmt::format("{} is outside [0, 10^6]", c));
-    count = std::size_t(c);
-  }
-  const std::string placement = e.get_or<std::string>("placement", "random");
-  const std::uint64_t seed = std::uint64_t(e.get_or<long long>("seed", 1));
-  if (placement == "grid") return grid_positions(tile, count, 0.0);
-  if (placement != "random") e.fail("placement", fmt::format("'{}' is not random or grid", placement));
-  try {
-    return random_positions(tile, count, e.get_number_or("min_spacing", 0, 0, 1e4), seed, 0.0);
-  } catch (const InputError& err) {
-    if (err.where()) throw;
-    throw InputError(e.where(e.has("min_spacing") ? "min_spacing" : "count"), err.what());
-  }
-}
 
 // A positive size in metres; the message names the key and the value.
 double read_length(YamlMap& e, const std::string& key, double fallback, double lo_exclusive) {
@@ -139,7 +107,7 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       continue;
     }
 
-    const std::vector<Vec3> at = read_positions(e, scene.tile());
+    const std::vector<Vec3> at = read_placement(e, scene.tile(), 0.0, std::uint64_t(e.get_or<long long>("seed", 1)), 1'000'000);
     proto.height = read_length(e, "height", proto.height, 0);
     if (e.has("crown_base") && e.has("vertical_radius")) e.fail("vertical_radius", "give crown_base or vertical_radius, not both");
     if (e.has("crown_base")) {

@@ -265,7 +265,9 @@ TEST(Parser, ByteOrderMarkAndWindowsLineEnds) {
 }
 
 TEST(Parser, FilesThatCannotBeRead) {
-  EXPECT_EQ(error_of([] { load_grammar("/nonexistent/plant.lsys"); }), "cannot open '/nonexistent/plant.lsys'");
+  EXPECT_EQ(error_of([] { load_grammar("/nonexistent/plant.lsys"); }),
+            "cannot open '/nonexistent/plant.lsys': No such file or directory");
+  EXPECT_EQ(error_of([] { load_grammar("/dev/zero"); }), "cannot read '/dev/zero': not a regular file");
 }
 
 TEST(Parser, ExampleGrammarsParse) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sylva/core/atomic_file.hpp>
+#include <sylva/experiment/estimate.hpp>
 #include <sylva/experiment/crowns_file.hpp>
 #include <sylva/version_info.hpp>
 
@@ -131,6 +132,7 @@ SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
     }
     const Experiment& x = *current;
     const Scene& scene = scene_owner->scene;
+    check_run_memory(x);  // each combination's estimate, before its work
     const RadiositySolution r = solver->solve(x.optics, x.light);
     const auto brf = compute_brf(scene, *caster, x.optics, r, x.light, x.views, x.sensor);
     const std::string prefix = csv_prefix(axes, at);

@@ -1,7 +1,7 @@
 # Fuzz targets (docs/reliability.md). With SYLVA_FUZZ=ON (clang, scripts/fuzz) they link libFuzzer;
 # otherwise each is built with a small driver that replays its corpus, registered as a test.
 option(SYLVA_FUZZ "Build the fuzz targets with libFuzzer (clang with -fsanitize=fuzzer-no-link; scripts/fuzz)" OFF)
-set(fuzz_targets experiment lsystem obj)
+set(fuzz_targets experiment lsystem obj leaf_cloud)
 foreach(t IN LISTS fuzz_targets)
   if(SYLVA_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp)

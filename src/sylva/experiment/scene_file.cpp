@@ -72,7 +72,11 @@ LeafAngleDistribution read_lad(YamlMap& m, const std::string& key) {
 void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::string& default_model) {
   PlantSpec spec;
   spec.model = e.get_or<std::string>("model", default_model);
-  if (e.has("grammar")) spec.grammar = e.resolve_path(e.get<std::string>("grammar"));
+  if (e.has("grammar")) {
+    if (spec.model != "grammar")
+      e.fail("grammar", fmt::format("is read with model: grammar only; model {} grows its built-in grammar", spec.model));
+    spec.grammar = e.resolve_path(e.get<std::string>("grammar"));
+  }
   if (spec.model == "grass") spec.leaf_component = spec.wood_component = "grass";
   spec.leaf_component = e.get_or<std::string>("leaf_component", spec.leaf_component);
   spec.wood_component = e.get_or<std::string>("wood_component", spec.wood_component);

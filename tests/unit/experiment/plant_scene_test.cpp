@@ -137,6 +137,15 @@ TEST(PlantScene, GrassGapFractionFollowsBeersLaw) {
   }
 }
 
+TEST(PlantScene, AGrammarFileNeedsTheGrammarModel) {
+  try {
+    scene_of("  tile: [4, 4]\n  plants:\n    - {model: aspen, count: 1, grammar: my.lsys}\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "test.yaml:4:41: scene.plants[0].grammar: is read with model: grammar only; model aspen grows its built-in grammar");
+  }
+}
+
 TEST(PlantScene, LeafCloudsFromFilesAreInstancedAtTheirCrowns) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "sylva_leaf_cloud_test";

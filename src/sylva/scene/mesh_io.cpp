@@ -158,7 +158,8 @@ struct ObjReader {
         flush_merge();
         const std::string_view tok = next_token(rest);
         const double n = parse_double(tok, "sylva-patch face count");
-        if (n < 1 || n != std::floor(n)) fail(fmt::format("sylva-patch face count {} is not a positive integer", tok));
+        if (n < 1 || n != std::floor(n) || n > 1e9)
+          fail(fmt::format("sylva-patch face count {} is not a positive integer up to 10^9", tok));
         merge_remaining = std::size_t(n);
       }
       return;

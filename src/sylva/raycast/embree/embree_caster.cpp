@@ -204,14 +204,17 @@ std::vector<std::uint8_t> instanceable(const Scene& s) {
 template <typename Fn>
 void for_each_image(const Tile& t, const Vec3& lo, const Vec3& hi, Fn&& fn) {
   const double sx = t.size_x(), sy = t.size_y();
-  const long i0 = long(std::ceil((t.x0 - hi.x) / sx)), i1 = long(std::floor((t.x1 - lo.x) / sx));
-  const long j0 = long(std::ceil((t.y0 - hi.y) / sy)), j1 = long(std::floor((t.y1 - lo.y) / sy));
+  // In doubles first: far-away geometry would overflow the integer offsets.
+  const double range[4] = {std::ceil((t.x0 - hi.x) / sx), std::floor((t.x1 - lo.x) / sx), std::ceil((t.y0 - hi.y) / sy),
+                           std::floor((t.y1 - lo.y) / sy)};
+  for (double v : range)
+    if (!(std::abs(v) <= 1000))
+      throw InputError(fmt::format("geometry at x [{}, {}] y [{}, {}] m lies more than 1000 tiles outside the tile",
+                                   lo.x, hi.x, lo.y, hi.y));
+  const long i0 = long(range[0]), i1 = long(range[1]), j0 = long(range[2]), j1 = long(range[3]);
   for (long j = j0; j <= j1; ++j)
     for (long i = i0; i <= i1; ++i) {
       if (i == 0 && j == 0) continue;  // the primitive itself
-      if (std::abs(i) > 1000 || std::abs(j) > 1000)
-        throw InputError(fmt::format("geometry at x [{}, {}] y [{}, {}] m lies more than 1000 tiles outside the tile",
-                                     lo.x, hi.x, lo.y, hi.y));
       fn(int(i), int(j));
     }
 }

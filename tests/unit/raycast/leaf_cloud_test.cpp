@@ -136,3 +136,16 @@ TEST(LeafCloud, FilesAreReadAndBadLinesNamed) {
   EXPECT_EQ(msg("1 2\n", true), "crowns.txt:1: 2 numbers, expected 3 (x y z)");
   EXPECT_EQ(msg("", true), "crowns.txt: the positions file has no positions");
 }
+
+TEST(LeafCloud, FarAwayLeavesAreAnInputError) {
+  // A leaf 10^35 m away (found by fuzzing): its periodic images cannot be counted in whole tiles.
+  Scene s(Tile::centred(2, 2));
+  const std::vector<Disc> leaves = {{Vec3f{0, 0, 0}, Vec3f{0, 0, 1}, 4e35f, no_patch}};
+  s.add_disc_cloud(leaves, std::vector<Vec3>{{0, 0, 1}}, s.add_component("leaf"));
+  try {
+    make_ray_caster(s);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lies more than 1000 tiles outside the tile"), std::string::npos) << e.what();
+  }
+}

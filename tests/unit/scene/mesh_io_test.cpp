@@ -157,3 +157,9 @@ TEST(Export, NothingIsLeftBehindWhenTheFolderIsMissing) {
   s.add_triangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, s.add_component("x"));
   EXPECT_THROW(write_obj(s, "/nonexistent/dir/x.obj"), IoError);
 }
+
+TEST(ObjIo, AHugeSylvaPatchFaceCountIsAnInputError) {
+  // Found by fuzzing: the count did not fit the integer it was converted to.
+  EXPECT_EQ(obj_error("# sylva-patch 33333333333333333333\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n"),
+            "bad.obj:1: sylva-patch face count 33333333333333333333 is not a positive integer up to 10^9");
+}

@@ -184,3 +184,14 @@ TEST(Scene, AppendMatchesComponentsByName) {
   EXPECT_EQ(a.triangles()[a.patch(2).first].patch, 2u);
   EXPECT_EQ(a.discs()[0].patch, 1u);
 }
+
+TEST(Ground, AHugeTileIsRefusedBeforeItsFacetsAreCounted) {
+  // Found by fuzzing: a tile 3e31 m long overflowed the integer facet counts.
+  Scene s(Tile{-1, 1, -3.3e31, 1});
+  try {
+    add_ground(s, s.add_component("soil"), 0.5);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("facets, above the limit of 10^8"), std::string::npos) << e.what();
+  }
+}

@@ -3,6 +3,7 @@ add_library(sylva_radiosity
   form_factors.cpp
   sunlit.cpp
   solver.cpp
+  dense.cpp
   patch_results.cpp
 )
 target_link_libraries(sylva_radiosity PUBLIC sylva::raycast PRIVATE sylva_warnings)

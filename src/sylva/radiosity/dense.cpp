@@ -1,0 +1,305 @@
+#include <sylva/radiosity/dense.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include <sylva/core/cancel.hpp>
+#include <sylva/core/error.hpp>
+#include <sylva/core/parallel.hpp>
+#include <sylva/core/progress.hpp>
+#include <sylva/core/resources.hpp>
+
+namespace sylva {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::uint64_t saturate(double bytes) {
+  return bytes >= double(std::numeric_limits<std::uint64_t>::max()) ? std::numeric_limits<std::uint64_t>::max()
+                                                                    : std::uint64_t(bytes);
+}
+
+// Per-patch optical coefficients, [patch][band]: front/back reflectance and transmittance of light arriving
+// on that side. (The hit-list solver builds the same table in solver.cpp, where it is not public.)
+struct PatchSideOptics {
+  std::vector<double> rf, tf, rb, tb;
+};
+
+PatchSideOptics patch_side_optics(const Scene& scene, const std::vector<const ComponentOptics*>& optics,
+                                  std::size_t nb) {
+  const std::size_t n = scene.patch_count();
+  PatchSideOptics o;
+  for (auto* v : {&o.rf, &o.tf, &o.rb, &o.tb}) v->resize(n * nb);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ComponentOptics& c = *optics[scene.patch(PatchId(i)).component];
+    for (std::size_t k = 0; k < nb; ++k) {
+      o.rf[i * nb + k] = c.front.reflectance[k];
+      o.tf[i * nb + k] = c.front.transmittance[k];
+      o.rb[i * nb + k] = c.back.reflectance[k];
+      o.tb[i * nb + k] = c.back.transmittance[k];
+    }
+  }
+  return o;
+}
+
+// sum_i g[i] x[i] with four partial sums (in a fixed order, so the result does not depend on threads).
+double dot(const float* g, const double* x, std::size_t n) {
+  double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    a0 += double(g[i]) * x[i];
+    a1 += double(g[i + 1]) * x[i + 1];
+    a2 += double(g[i + 2]) * x[i + 2];
+    a3 += double(g[i + 3]) * x[i + 3];
+  }
+  for (; i < n; ++i) a0 += double(g[i]) * x[i];
+  return (a0 + a1) + (a2 + a3);
+}
+
+}  // namespace
+
+std::uint64_t dense_matrix_bytes(std::size_t patches) {
+  const double sides = 2.0 * double(patches);
+  return saturate(sides * sides * sizeof(float));
+}
+
+std::uint64_t dense_memory_estimate(std::size_t patches, int rays_per_side) {
+  const double lists = 2.0 * 2.0 * double(patches) * std::max(1, rays_per_side) * sizeof(std::uint32_t);
+  return saturate(double(dense_matrix_bytes(patches)) + lists);
+}
+
+void check_dense_memory(std::size_t patches, int rays_per_side) {
+  check_memory(
+      dense_memory_estimate(patches, rays_per_side),
+      fmt::format("dense view-factor matrix of {} patches ({} x {} sides, float)", patches, 2 * patches, 2 * patches));
+}
+
+DenseRadiositySolver::DenseRadiositySolver(const Scene& scene, const RayCaster& caster, RadiosityOptions options,
+                                           DenseIteration iteration)
+    : m_scene(scene), m_caster(caster), m_options(options), m_iteration(iteration) {
+  if (!(options.tolerance > 0 && options.tolerance < 1))
+    throw InputError(fmt::format("radiosity tolerance {} is outside (0, 1)", options.tolerance));
+  if (options.max_iterations < 1)
+    throw InputError(fmt::format("max iterations {} is not positive", options.max_iterations));
+  check_dense_memory(scene.patch_count(), options.form_factors.rays_per_side);
+}
+
+DenseRadiositySolver::~DenseRadiositySolver() = default;
+
+void DenseRadiositySolver::build_matrix(const std::vector<std::uint8_t>& emits) {
+  const std::size_t n = m_scene.patch_count(), sides = 2 * n;
+  const auto t0 = Clock::now();
+  m_matrix.reset();
+  Progress cast("form factors", std::uint64_t(sides) * m_options.form_factors.rays_per_side, "rays");
+  const FormFactors ff = FormFactors::build(m_scene, m_caster, m_options.form_factors, emits, &cast);
+  cast.finish();
+  const auto t1 = Clock::now();
+
+  // Checked again here, now that the hit lists are held: the matrix alone must still fit.
+  check_memory(dense_matrix_bytes(n),
+               fmt::format("dense view-factor matrix of {} patches ({} x {} sides, float)", n, sides, sides));
+  m_matrix.reset(new float[sides * sides]);
+  m_sides = sides;
+  std::vector<double> area(n);
+  for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
+  // Row j of G from side j's incoming list; its sources are sorted, so each run of one source is one entry,
+  // computed in double and rounded once. Every row is written (zeros included) by the thread that fills it.
+  float* g = m_matrix.get();
+  parallel_for_chunks(sides, 64, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t j = begin; j < end; ++j) {
+      float* row = g + j * sides;
+      std::fill(row, row + sides, 0.f);
+      const auto in = ff.incoming(std::uint32_t(j));
+      const double inv_a = 1.0 / area[j / 2];
+      for (std::size_t r = 0; r < in.size();) {
+        const std::uint32_t src = in[r];
+        std::size_t e = r + 1;
+        while (e < in.size() && in[e] == src) ++e;
+        row[src] = float(double(e - r) * area[src / 2] / ff.rays(src) * inv_a);
+        r = e;
+      }
+    }
+  });
+  m_sky_share.assign(sides, 0.0);
+  m_lost_share.assign(sides, 0.0);
+  for (std::size_t s = 0; s < sides; ++s) {
+    const std::uint32_t k = ff.rays(std::uint32_t(s));
+    if (!k) continue;
+    m_sky_share[s] = double(ff.sky_hits(std::uint32_t(s))) / k;
+    m_lost_share[s] = double(ff.lost_hits(std::uint32_t(s))) / k;
+  }
+  m_ff_rays = ff.total_rays();
+  m_emits = emits;
+  m_seconds_fill = seconds_since(t1);
+  m_seconds_ff = seconds_since(t0);
+}
+
+RadiositySolution DenseRadiositySolver::solve(const OpticalTable& table, const Illumination& light) {
+  const BandSet& bands = table.bands();
+  light.validate(bands);
+  const auto optics = table.resolve(m_scene);
+  const std::size_t n = m_scene.patch_count(), nb = bands.size(), sides = 2 * n;
+  if (n == 0) throw InputError("the scene has no patches");
+  if (nb == 0) throw InputError("no bands to solve");
+
+  std::vector<std::uint8_t> emits(sides, 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (optics[m_scene.patch(PatchId(i)).component]->one_sided) emits[2 * i + 1] = 0;
+  if (!m_matrix || emits != m_emits) build_matrix(emits);
+  const Vec3 sun = light.sun_direction();
+  if (!m_sun || length(*m_sun - sun) > 1e-12) {
+    const auto t0 = Clock::now();
+    Progress progress("sunlit fractions", std::uint64_t(n) * m_options.sun_samples, "rays");
+    m_direct =
+        compute_direct_sun(m_scene, m_caster, sun, m_options.sun_samples, m_options.form_factors.seed, &progress);
+    m_sun = sun;
+    m_seconds_sun = seconds_since(t0);
+  }
+  const PatchSideOptics so = patch_side_optics(m_scene, optics, nb);
+
+  RadiositySolution sol;
+  sol.bands = bands;
+  sol.patch_count = n;
+  sol.direct = m_direct;
+  sol.form_factor_rays = m_ff_rays;
+  sol.sun_rays = m_direct.rays;
+  sol.seconds_form_factors = m_seconds_ff;
+  sol.seconds_sun = m_seconds_sun;
+  sol.form_factor_bytes = matrix_bytes();
+  const auto t0 = Clock::now();
+
+  std::vector<double> area(n);
+  for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
+
+  // Sources, as the hit-list solver takes them: the direct sun on each side and the sky it sees.
+  sol.direct_irradiance.assign(sides * nb, 0.0);
+  std::vector<double> h0(sides * nb, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < nb; ++k) {
+      const double es = light.sun_normal_irradiance(k), sky = light.sky_irradiance(k);
+      sol.direct_irradiance[(2 * i) * nb + k] = es * m_direct.cos_front[i];
+      sol.direct_irradiance[(2 * i + 1) * nb + k] = es * m_direct.cos_back[i];
+      h0[(2 * i) * nb + k] = sol.direct_irradiance[(2 * i) * nb + k] + sky * m_sky_share[2 * i];
+      h0[(2 * i + 1) * nb + k] = sol.direct_irradiance[(2 * i + 1) * nb + k] + sky * m_sky_share[2 * i + 1];
+    }
+  EnergyBudget& e = sol.energy;
+  e.components.assign(m_scene.components().begin(), m_scene.components().end());
+  e.nominal_incident.resize(nb);
+  e.incident.assign(nb, 0.0);
+  for (std::size_t k = 0; k < nb; ++k) e.nominal_incident[k] = light.horizontal(k) * m_scene.tile().area();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < nb; ++k) e.incident[k] += area[i] * (h0[(2 * i) * nb + k] + h0[(2 * i + 1) * nb + k]);
+
+  // B of patch i from its two sides' H (both [side][band]).
+  auto scatter_patch = [&](std::size_t i, const double* h, double* b) {
+    for (std::size_t k = 0; k < nb; ++k) {
+      const std::size_t p = i * nb + k;
+      const double hf = h[(2 * i) * nb + k], hb = h[(2 * i + 1) * nb + k];
+      b[(2 * i) * nb + k] = so.rf[p] * hf + so.tb[p] * hb;
+      b[(2 * i + 1) * nb + k] = so.rb[p] * hb + so.tf[p] * hf;
+    }
+  };
+  sol.exitance_direct1.assign(sides * nb, 0.0);
+  for (std::size_t i = 0; i < n; ++i) scatter_patch(i, sol.direct_irradiance.data(), sol.exitance_direct1.data());
+
+  const float* g = m_matrix.get();
+  // bt: the exitances by band, [band][side], the vector every row is dotted with.
+  std::vector<double> b(sides * nb, 0.0), b_prev(sides * nb, 0.0), bt(nb * sides, 0.0), h(h0);
+  auto gather_row = [&](std::size_t s, double* out) {
+    const float* row = g + s * sides;
+    for (std::size_t k = 0; k < nb; ++k) out[s * nb + k] = h0[s * nb + k] + dot(row, &bt[k * sides], sides);
+  };
+  // One Jacobi step over all sides: h = h0 + G b (b as in bt), then b = S h; b_prev keeps the old b.
+  auto jacobi_step = [&]() {
+    parallel_for_chunks(n, 32, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) {
+        gather_row(2 * i, h.data());
+        gather_row(2 * i + 1, h.data());
+      }
+    });
+    b_prev.swap(b);
+    for (std::size_t i = 0; i < n; ++i) scatter_patch(i, h.data(), b.data());
+    for (std::size_t s = 0; s < sides; ++s)
+      for (std::size_t k = 0; k < nb; ++k) bt[k * sides + s] = b[s * nb + k];
+  };
+  std::vector<double> change(nb), total(nb);
+  auto sums = [&]() {
+    std::fill(change.begin(), change.end(), 0.0);
+    std::fill(total.begin(), total.end(), 0.0);
+    for (std::size_t s = 0; s < sides; ++s)
+      for (std::size_t k = 0; k < nb; ++k) {
+        change[k] += area[s / 2] * (b[s * nb + k] - b_prev[s * nb + k]);
+        total[k] += area[s / 2] * b[s * nb + k];
+      }
+  };
+
+  sol.residual.assign(nb, 1.0);
+  Progress progress("dense radiosity", 0, "sweeps");
+  for (int it = 1; it <= m_options.max_iterations; ++it) {
+    if (m_iteration == DenseIteration::jacobi) {
+      jacobi_step();
+    } else {
+      // Gauss-Seidel: each patch from the newest exitances; bt is updated as the sweep goes.
+      b_prev = b;
+      for (std::size_t i = 0; i < n; ++i) {
+        if ((i & 1023) == 0) throw_if_cancelled("dense radiosity");
+        gather_row(2 * i, h.data());
+        gather_row(2 * i + 1, h.data());
+        scatter_patch(i, h.data(), b.data());
+        for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
+          for (std::size_t k = 0; k < nb; ++k) bt[k * sides + s] = b[s * nb + k];
+      }
+    }
+    sums();
+    bool done = true;
+    for (std::size_t k = 0; k < nb; ++k) {
+      sol.residual[k] = total[k] > 0 ? change[k] / total[k] : 0.0;
+      done = done && sol.residual[k] < m_options.tolerance;
+    }
+    sol.iterations = it;
+    progress.add(1);
+    if (done) {
+      sol.converged = true;
+      break;
+    }
+  }
+  // Gauss-Seidel's h was gathered from exitances of two sweeps: one Jacobi step makes h = h0 + G b_prev and
+  // b = S h hold exactly, as they do after every Jacobi step.
+  if (m_iteration == DenseIteration::gauss_seidel) {
+    jacobi_step();
+    sums();
+    ++sol.iterations;
+  }
+  progress.finish();
+
+  // b_prev is what was propagated (to the sides, the sky and the bottom); b - b_prev was emitted in the last
+  // step and not followed further.
+  e.reflected.assign(nb, 0.0);
+  e.lost.assign(nb, 0.0);
+  for (std::size_t s = 0; s < sides; ++s)
+    for (std::size_t k = 0; k < nb; ++k) {
+      const double flux = area[s / 2] * b_prev[s * nb + k];
+      e.reflected[k] += m_sky_share[s] * flux;
+      e.lost[k] += m_lost_share[s] * flux;
+    }
+  e.unconverged = change;
+  e.absorbed.assign(m_scene.components().size(), std::vector<double>(nb, 0.0));
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& a = e.absorbed[m_scene.patch(PatchId(i)).component];
+    for (std::size_t k = 0; k < nb; ++k) {
+      const std::size_t p = i * nb + k;
+      a[k] += area[i] *
+              ((1 - so.rf[p] - so.tf[p]) * h[(2 * i) * nb + k] + (1 - so.rb[p] - so.tb[p]) * h[(2 * i + 1) * nb + k]);
+    }
+  }
+  sol.irradiance = std::move(h);
+  sol.exitance = std::move(b);
+  sol.seconds_iteration = seconds_since(t0);
+  return sol;
+}
+
+}  // namespace sylva

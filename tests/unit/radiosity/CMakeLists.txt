@@ -1,0 +1,1 @@
+sylva_test(radiosity_test dense_test.cpp)

@@ -101,26 +101,52 @@ TEST(PorousCrown, OneChordRepeated) {
   EXPECT_NEAR(p, std::exp(-0.5 * c.favd * s), 1e-3);
 }
 
-TEST(PorousCrown, LightFromInsideStaysInside) {
-  // Rays leaving the inner side of a facet cross the crown and stop on the inner side of a far facet.
+// A facet's interception along d at a point: a = 1 - exp(-G FAVD s / 2), s the chord of the line.
+static double layer(const Crown& c, const Vec3& x, const Vec3& d) { return 1 - c.gap(d, 0.5 * c.envelope.chord(x, d)); }
+
+TEST(PorousCrown, LightFromInsideCrossesTheCrownWithTheFarLayersGap) {
+  // Rays leaving the inner side of a facet leave it with a, then stop on the inner side of the far facet
+  // with a again or pass out of the crown; the rest return to the facet, for nothing to stay trapped.
   OneCrown st(10.0);
   const Crown& c = st.crown();
-  const SurfacePoint sp = st.scene.sample_point(c.first_facet, 0.3, 0.3);  // a facet of the top cap
-  Rng rng(3);
-  for (int k = 0; k < 2000; ++k) {
-    const Frame f = Frame::from_normal(-sp.normal);
-    const Vec3 dir = f.to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
-    const Hit h = st.caster->intersect(Ray::leaving(sp, dir));
-    ASSERT_TRUE(h.hit());
-    EXPECT_EQ(h.side, Side::back);
-    EXPECT_EQ(st.set->crown_of_facet(h.patch), 0u);
-    EXPECT_NEAR(h.distance, c.envelope.exit_distance(sp.position, dir), 1e-4);
+  const PatchId f = c.first_facet + 40;
+  const SurfacePoint sp = st.scene.sample_point(f, 0.3, 0.3);
+  const Frame fr = Frame::from_normal(-sp.normal);
+  for (const Vec3 local : {Vec3{0, 0, 1}, normalize(Vec3{0.6, 0.2, 0.5})}) {
+    const Vec3 dir = fr.to_world(local);
+    const double a = layer(c, sp.position, dir);
+    ASSERT_GT(a, 0.1);
+    const int n = 20000;
+    int out = 0, far = 0, returned = 0;
+    for (int k = 0; k < n; ++k) {
+      SurfacePoint q = sp;
+      q.position = sp.position + sp.normal * (1e-9 * k);
+      const Ray ray = Ray::leaving(q, dir);
+      const Hit h = st.caster->intersect(ray);
+      if (!h.hit()) {
+        ++out;
+      } else if (is_return(h, ray)) {
+        ++returned;
+        EXPECT_EQ(h.side, Side::back);
+      } else {
+        ++far;
+        EXPECT_EQ(h.side, Side::back);
+        EXPECT_EQ(st.set->crown_of_facet(h.patch), 0u);
+        EXPECT_NEAR(h.distance, c.envelope.exit_distance(sp.position, dir), 1e-4);
+      }
+    }
+    const auto near = [&](int count, double p) {
+      EXPECT_NEAR(double(count) / n, p, 4 * std::sqrt(p * (1 - p) / n) + 1e-3) << local.x;
+    };
+    near(returned, 1 - a);
+    near(far, a * a);
+    near(out, a * (1 - a));
   }
 }
 
 TEST(PorousCrown, LightFromAnOverlappingCrownCrossesTheOtherWithItsGap) {
-  // Two overlapping crowns: light leaving a facet of one that lies inside the other passes the other's far
-  // side with the gap of the other's whole chord behind that point, as light coming the other way would.
+  // Two overlapping crowns: light leaving a facet of one that lies inside the other leaves with that
+  // facet's a, then passes the other's far side with that side's 1 - a.
   Scene scene(Tile::centred(20, 20));
   auto set = std::make_shared<CrownSet>();
   for (double x : {0.0, 1.0}) {
@@ -140,7 +166,6 @@ TEST(PorousCrown, LightFromAnOverlappingCrownCrossesTheOtherWithItsGap) {
   ASSERT_NE(f, no_patch);
   const SurfacePoint sp = scene.sample_point(f, 0.5, 0.5);
   const Vec3 d = sp.normal;  // out of crown 0, east through crown 1
-  const double behind = a.envelope.exit_distance(sp.position, -d);
   const double ahead = b.envelope.exit_distance(sp.position, d), whole = b.envelope.chord(sp.position, d);
   ASSERT_GT(whole, ahead + 0.1);
   const int n = 40000;
@@ -151,13 +176,12 @@ TEST(PorousCrown, LightFromAnOverlappingCrownCrossesTheOtherWithItsGap) {
     q.position.z += 1e-7 * (k / 400);
     out += !caster->intersect(Ray::leaving(q, d)).hit();
   }
-  // Escapes crown 0's facet (rule 3), then crosses crown 1's whole chord.
-  EXPECT_NEAR(double(out) / n, (1 - a.gap(d, behind)) * b.gap(d, whole), 4 * std::sqrt(0.25 / n) + 2e-3);
+  const double expected = layer(a, sp.position, d) * b.gap(d, 0.5 * whole);
+  EXPECT_NEAR(double(out) / n, expected, 4 * std::sqrt(0.25 / n) + 2e-3);
 }
 
 TEST(PorousCrown, EmissionOfAnOuterSideIsWeightedByWhatItWouldIntercept) {
-  // A ray leaving a facet's outer side along d escapes with 1 - P(chord behind along -d), else it is
-  // returned to the facet's front.
+  // A ray leaving a facet's outer side along d escapes with a(d), else it is returned to the facet's front.
   OneCrown st(8.0);
   const Crown& c = st.crown();
   const PatchId f = c.first_facet + 40;
@@ -165,15 +189,16 @@ TEST(PorousCrown, EmissionOfAnOuterSideIsWeightedByWhatItWouldIntercept) {
   const Frame fr = Frame::from_normal(sp.normal);
   for (const Vec3 local : {Vec3{0, 0, 1}, normalize(Vec3{0.9, 0, 0.3}), normalize(Vec3{-0.5, 0.7, 0.2})}) {
     const Vec3 d = fr.to_world(local);
-    const double a = 1 - c.gap(d, c.envelope.exit_distance(sp.position, -d));
+    const double a = layer(c, sp.position, d);
     const int n = 20000;
     int escaped = 0, returned = 0;
     for (int k = 0; k < n; ++k) {
       SurfacePoint q = sp;
       q.position = sp.position + sp.normal * (1e-9 * k);
-      const Hit h = st.caster->intersect(Ray::leaving(q, d));
+      const Ray ray = Ray::leaving(q, d);
+      const Hit h = st.caster->intersect(ray);
       if (!h.hit()) ++escaped;
-      else returned += h.patch == f && h.side == Side::front && h.distance == 0;
+      else returned += is_return(h, ray) && h.side == Side::front;
     }
     EXPECT_EQ(escaped + returned, n);
     EXPECT_NEAR(double(escaped) / n, a, 4 * std::sqrt(a * (1 - a) / n) + 1e-3);
@@ -181,16 +206,17 @@ TEST(PorousCrown, EmissionOfAnOuterSideIsWeightedByWhatItWouldIntercept) {
 }
 
 TEST(PorousCrown, DirectLightOnAFacetIsWhatItIntercepts) {
-  // The shadow query from a facet toward the sun succeeds with 1 - P along the sun's chord from there
-  // (the light the facet intercepts), and never from a facet's inner side.
+  // The shadow query from a facet toward the sun succeeds with a along the sun's line from an outer side,
+  // and with a (1 - a) from an inner side (the near facet passes the light first).
   OneCrown st(20.0);
   const Crown& c = st.crown();
   const Vec3 sun = direction_from_angles(radians(30), radians(180));
-  int checked = 0;
+  int checked_outer = 0, checked_inner = 0;
   for (PatchId f = c.first_facet; f < c.end_facet; f += 7) {
     const SurfacePoint sp = st.scene.sample_point(f, 0.4, 0.6);
     const bool outer = dot(sp.normal, sun) > 0;
-    const double a = outer ? 1 - c.gap(sun, c.envelope.exit_distance(sp.position, -sun)) : 0.0;
+    const double a = layer(c, sp.position, sun);
+    const double expected = outer ? a : a * (1 - a);
     const int n = 4000;
     int lit = 0;
     for (int k = 0; k < n; ++k) {
@@ -198,10 +224,11 @@ TEST(PorousCrown, DirectLightOnAFacetIsWhatItIntercepts) {
       q.position.z += 1e-9 * k;
       lit += !st.caster->occluded(Ray::leaving(q, sun));
     }
-    EXPECT_NEAR(double(lit) / n, a, 4 * std::sqrt(a * (1 - a) / n) + 2e-3) << f;
-    ++checked;
+    EXPECT_NEAR(double(lit) / n, expected, 4 * std::sqrt(expected * (1 - expected) / n) + 2e-3) << f;
+    ++(outer ? checked_outer : checked_inner);
   }
-  EXPECT_GT(checked, 10);
+  EXPECT_GT(checked_outer, 5);
+  EXPECT_GT(checked_inner, 5);
 }
 
 TEST(PorousCrown, EnergyClosesAndTheSunIsCountedOnce) {

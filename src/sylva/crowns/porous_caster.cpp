@@ -1,6 +1,5 @@
 #include <sylva/crowns/porous_caster.hpp>
 
-#include <array>
 #include <bit>
 #include <cmath>
 
@@ -21,23 +20,6 @@ double uniform(std::uint64_t h, std::uint32_t k) {
   return double(mix64(h + 0x9e3779b97f4a7c15ULL * (k + 1)) >> 11) * 0x1.0p-53;
 }
 
-// The crowns a ray has entered through a gap and must leave freely; a few at a time.
-struct Grants {
-  std::array<std::uint32_t, 8> crown{};
-  int n = 0;
-  void add(std::uint32_t c) {
-    if (n < int(crown.size())) crown[n++] = c;
-  }
-  bool take(std::uint32_t c) {
-    for (int i = 0; i < n; ++i)
-      if (crown[i] == c) {
-        crown[i] = crown[--n];
-        return true;
-      }
-    return false;
-  }
-};
-
 class PorousCaster final : public RayCaster {
  public:
   PorousCaster(std::unique_ptr<RayCaster> base, const Scene& scene, std::shared_ptr<const CrownSet> crowns,
@@ -52,47 +34,41 @@ class PorousCaster final : public RayCaster {
 
   Hit intersect(const Ray& ray) const override {
     const std::uint64_t h = hash_ray(m_seed, ray);
-    // Light leaving a crown's outer side: it escapes along d with the probability a(d) = 1 - P that light
-    // arriving along -d would be intercepted here (reciprocity); the rest returns to the facet.
-    if (ray.exclude_patch != no_patch)
-      if (const auto c = m_crowns->crown_of_facet(ray.exclude_patch)) {
+    // Light leaving a facet along d leaves with a(x, d), the share that light arriving along -d would be
+    // intercepted with (reciprocity); the rest returns to the side it left, to be emitted again.
+    if (const auto c = origin_crown(ray)) {
+      if (uniform(h, 0) >= interception(m_crowns->crowns()[*c], ray.origin, ray.direction)) {
         const Patch& patch = m_scene.patch(ray.exclude_patch);
-        if (dot(ray.direction, patch.normal) > 0) {
-          const Crown& crown = m_crowns->crowns()[*c];
-          const double s = crown.envelope.exit_distance(local(ray.origin, crown), -ray.direction);
-          if (uniform(h, 0) < crown.gap(ray.direction, s)) {
-            Hit back;
-            back.kind = HitKind::patch;
-            back.patch = ray.exclude_patch;
-            back.triangle = ray.exclude_triangle;
-            back.side = Side::front;
-            back.point = ray.origin;
-            back.normal = patch.normal;
-            back.image_dx = ray.exclude_dx;
-            back.image_dy = ray.exclude_dy;
-            return back;
-          }
-        }
+        Hit back;
+        back.kind = HitKind::patch;
+        back.patch = ray.exclude_patch;
+        back.triangle = ray.exclude_triangle;
+        back.side = dot(ray.direction, patch.normal) > 0 ? Side::front : Side::back;
+        back.point = ray.origin;
+        back.normal = patch.normal;
+        back.image_dx = ray.exclude_dx;
+        back.image_dy = ray.exclude_dy;
+        return back;
       }
+    }
     return walk(ray, h, 1);
   }
 
   bool occluded(const Ray& ray) const override {
     const std::uint64_t h = hash_ray(m_seed, ray);
-    if (ray.exclude_patch != no_patch) {
-      if (const auto c = m_crowns->crown_of_facet(ray.exclude_patch)) {
-        const Crown& crown = m_crowns->crowns()[*c];
-        if (dot(ray.direction, m_scene.patch(ray.exclude_patch).normal) <= 0) return true;  // the inner side
-        const Vec3 x = local(ray.origin, crown);
-        const double s = crown.envelope.exit_distance(x, -ray.direction);
-        if (uniform(h, 0) < crown.gap(ray.direction, s)) return true;  // the light passes this point
-      }
-    }
+    // From a facet, the light arriving along -d interacts with the point with a(x, d); the rest passes.
+    if (const auto c = origin_crown(ray))
+      if (uniform(h, 0) >= interception(m_crowns->crowns()[*c], ray.origin, ray.direction)) return true;
     if (!m_base->occluded(ray)) return false;
     return walk(ray, h, 1).hit();
   }
 
  private:
+  std::optional<std::uint32_t> origin_crown(const Ray& ray) const {
+    if (ray.exclude_patch == no_patch) return std::nullopt;
+    return m_crowns->crown_of_facet(ray.exclude_patch);
+  }
+
   // The image of a point of the tile nearest to the crown (crowns may cross the tile's walls).
   Vec3 local(const Vec3& p, const Crown& c) const {
     const Vec3& o = c.envelope.shape().centre;
@@ -100,35 +76,20 @@ class PorousCaster final : public RayCaster {
     return {p.x - std::round((p.x - o.x) / sx) * sx, p.y - std::round((p.y - o.y) / sy) * sy, p.z};
   }
 
+  // a(x, d) = 1 - exp(-G FAVD s / 2) for a facet point x of the crown, s the chord of the line through x.
+  double interception(const Crown& c, const Vec3& x, const Vec3& d) const {
+    return 1 - c.gap(d, 0.5 * c.envelope.chord(local(x, c), d));
+  }
+
   Hit walk(const Ray& ray, std::uint64_t h, std::uint32_t k) const {
     Ray r = ray;
     const Vec3& d = ray.direction;
     double travelled = 0;
     std::uint32_t wraps = 0;
-    Grants grants;
-    const auto origin_crown =
-        ray.exclude_patch != no_patch ? m_crowns->crown_of_facet(ray.exclude_patch) : std::optional<std::uint32_t>{};
     for (;; ++k) {
       Hit hit = m_base->intersect(r);
       const auto c = hit.hit() ? m_crowns->crown_of_facet(hit.patch) : std::nullopt;
-      bool pass = false;
-      if (c) {
-        const Crown& crown = m_crowns->crowns()[*c];
-        const Vec3 x = local(hit.point, crown);
-        if (hit.side == Side::front) {
-          const double s = crown.envelope.exit_distance(x, d);
-          pass = uniform(h, k) < crown.gap(d, s);
-          if (pass) grants.add(*c);
-        } else if (grants.take(*c)) {
-          pass = true;
-        } else if (origin_crown && *origin_crown == *c) {
-          pass = false;  // light transmitted into the crown never leaves through its gaps
-        } else {
-          // The ray started inside this crown on something else (a facet of an overlapping crown): light
-          // the other way would have entered here and crossed the crown's whole chord.
-          pass = uniform(h, k) < crown.gap(d, crown.envelope.exit_distance(x, -d));
-        }
-      }
+      const bool pass = c && uniform(h, k) >= interception(m_crowns->crowns()[*c], hit.point, d);
       if (!pass || k > 100000) {
         hit.distance += travelled;
         hit.wraps += wraps;

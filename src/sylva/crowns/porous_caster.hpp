@@ -4,30 +4,26 @@
 // fractions, the BRF sensor and the photon tracer all see porous crowns through the interface they
 // already use.
 //
-// The rule (docs/paper-simplified.md, "The porous scheme"). A crown is a convex envelope of facets whose
-// fronts face out; each facet stands for the foliage of the crown behind it.
-//   - A ray meeting a facet from outside (its front) would cross the chord s from that point to where its
-//     line leaves the envelope; it passes with P = exp(-G FAVD s), and then also passes the facet where it
-//     leaves; otherwise it stops on the facet it met (and scatters there with the leaf optics).
-//   - A ray meeting a facet from inside (its back) without having passed in started inside the crown.
-//     If it left a facet of that crown (light transmitted into it), it stops there: light inside a crown
-//     is scattered again by it, never let out through its gaps, so a view from outside, which sees only
-//     the outer sides and what lies beyond the gaps, accounts for all the light that leaves. If it left
-//     something else inside the crown (a facet of an overlapping crown), it passes with P along the
-//     crown's whole chord behind the point, as light going the other way would have.
-//   - A ray leaving a facet's outer side (the facet's emission) escapes with a(d) = 1 - exp(-G FAVD s), s
-//     the chord behind the facet along -d, and otherwise returns to the facet it left (intersect() reports
-//     that facet's front): by reciprocity a facet that intercepts light arriving along -d with probability
-//     a(d) sends light along d with the weight a(d), so that the crown's emission and the sensor, which
-//     sees the facet with a(d) and its radiance B / pi, agree.
-// occluded() is the direct-light question "does the light along -d reach this surface point and
-// interact with it here": for a ray leaving a porous facet toward the outside, the light arriving
-// from outside along -d would be intercepted at that point only with 1 - exp(-G FAVD s), s the chord it
-// would go on to cross; with the rest it passes, so the point counts as in shadow with that probability.
-// A ray leaving a facet's inner side is always in shadow: direct light reaching the inner side of a
-// facet has crossed the crown without interception and passes the facet too. With this the direct sun
-// on a crown facet is E_sun |cos| (1 - P), and the light passed is what reaches the patches behind.
-//
+// The rule (docs/paper-simplified.md, "The porous scheme"): two thin layers. A crown is a convex envelope
+// of facets; every line through it crosses the envelope twice, and each facet stands for the half of the
+// crown's foliage on its side of the chord. A facet crossed by a line along d at a point x therefore
+// intercepts, from either side, with
+//   a(x, d) = 1 - exp(-G(d) FAVD s / 2),   s the chord of the whole line through x along d,
+// so that the two crossings of a line pass it with exp(-G FAVD s) (Beer's law over the chord), light
+// transmitted into a crown crosses the rest of it as light in a turbid crown would, and nothing is
+// trapped inside. The same a(x, d) weighs everything a facet does:
+//   - intersect(): every facet met (front or back, of any crown) stops the ray with a, else the ray goes
+//     on. A ray leaving a facet (its emission along d, from either side) leaves with a(x, d) and is
+//     otherwise returned to the side it left (a hit on that patch and side at distance 0): by
+//     reciprocity a layer that intercepts light arriving along -d with a(d) sends light along d in
+//     proportion to a(d). A returned ray is not an interaction: the light is emitted again (the
+//     radiosity solver, the photon tracer and the BRF sensor's gather re-emit it unchanged: no light is
+//     absorbed by a return, and a side of exitance B, seen along -d with probability a(d), shows the
+//     radiance B / pi).
+//   - occluded(): "does the light arriving along -d reach this point and interact with it here": from a
+//     facet, the point itself is passed with 1 - a (counts as in shadow); then every facet met on the
+//     way passes with 1 - a, as in intersect(). The direct sun on a facet's side is E_sun |cos| a times
+//     what the facets between it and the sun let through.
 // The trials use counter-based random numbers, hashed from the seed, the ray's origin and direction
 // and the crossing's index: queries stay const, thread-safe and reproducible whatever the threads.
 

@@ -163,9 +163,33 @@ PhotonSolution trace_photons(const Scene& scene, const RayCaster& caster, const 
             ray.direction = {c.x, c.y, -c.z};
           }
           std::fill(w.begin(), w.end(), 1.0);
+          SurfacePoint from{};  // where the photon was last scattered, and the side's normal
+          Vec3 from_n{};
+          int returns = 0;
           for (int order = 0;; ++order) {
             const Hit hit = caster.intersect(ray);
             ++cnt.path_rays;
+            if (order > 0 && is_return(hit, ray)) {
+              // Returned to the side it left (a porous facet, ray.hpp): no interaction, emitted again from
+              // there, with the local estimates of that emission (multiple scattering, as the radiosity
+              // sensor counts it).
+              for (std::size_t v = 0; v < nv; ++v) {
+                const double cv = dot(from_n, vdir[v]);
+                if (cv <= 0) continue;
+                ++cnt.visibility_rays;
+                if (caster.occluded(Ray::leaving(from, vdir[v]))) continue;
+                const double f = W * cv * inv_mu[v];
+                for (std::size_t b = 0; b < nb; ++b) t[L.brf(v, b, multiple)] += f * w[b];
+              }
+              if (++returns > 100000) {
+                for (std::size_t b = 0; b < nb; ++b) t[L.unconverged(b)] += W * w[b];
+                break;
+              }
+              const double u1 = rng.uniform(), u2 = rng.uniform();
+              ray = Ray::leaving(from, Frame::from_normal(from_n).to_world(sample_cosine_hemisphere(u1, u2)));
+              --order;
+              continue;
+            }
             if (!hit.hit()) {
               if (order == 0) break;  // through a gap: never reached a patch, not incident
               const bool up = hit.kind == HitKind::sky;
@@ -230,8 +254,9 @@ PhotonSolution trace_photons(const Scene& scene, const RayCaster& caster, const 
             const double scale = 1.0 / (q * (reflect ? p_r : 1 - p_r));
             for (std::size_t b = 0; b < nb; ++b) w[b] *= chosen[b] * scale;
             const double u1 = rng.uniform(), u2 = rng.uniform();
-            const Frame f = Frame::from_normal(reflect ? ns : -ns);
-            ray = Ray::leaving(sp, f.to_world(sample_cosine_hemisphere(u1, u2)));
+            from = sp;
+            from_n = reflect ? ns : -ns;
+            ray = Ray::leaving(sp, Frame::from_normal(from_n).to_world(sample_cosine_hemisphere(u1, u2)));
           }
         }
       }

@@ -23,6 +23,10 @@
 // mu_v = cos(view zenith) (derivation in docs/photon.md). Single scattering is the first collision of a sun
 // photon, split into leaf and soil (one-sided components) as the radiosity BRF is.
 //
+// A photon the caster returns to the side it left (ray.hpp, is_return: a porous crown facet) has not
+// interacted: it is emitted again from the same point and side, with the local estimates of that
+// emission (chi = 1, counted as multiple scattering), and no absorption.
+//
 // Standard errors: photons are traced in batches of `photons_per_batch`, each a complete, independent
 // estimate with its own random stream Rng::for_task(seed, batch); the error is the spread of the batch
 // means. Batches are the parallel tasks, so results do not depend on the number of threads.

@@ -12,6 +12,7 @@ namespace sylva {
 namespace {
 constexpr std::uint32_t to_sky = 0xFFFFFFFFu;
 constexpr std::uint32_t to_nothing = 0xFFFFFFFEu;
+constexpr std::uint32_t to_itself = 0xFFFFFFFDu;  // returned to the side it left (porous facets)
 }  // namespace
 
 FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, const FormFactorOptions& options,
@@ -24,13 +25,14 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
   const std::pair<int, int> grid = stratified_grid(options.rays_per_side);
   const int nx = grid.first, ny = grid.second;
   const int k = std::min(65535, nx * ny);
-  if (sides > std::size_t(to_nothing) - 1) throw LimitError(fmt::format("{} patch sides exceed the 32-bit side index", sides));
+  if (sides > std::size_t(to_itself) - 1) throw LimitError(fmt::format("{} patch sides exceed the 32-bit side index", sides));
 
   FormFactors ff;
   ff.m_k = k;
   ff.m_rays.assign(sides, 0);
   ff.m_sky.assign(sides, 0);
   ff.m_lost.assign(sides, 0);
+  ff.m_returned.assign(sides, 0);
   std::vector<std::uint32_t> targets(sides * std::size_t(k));
 
   // Casting: one random stream per side, so results do not depend on the chunking or the threads.
@@ -50,14 +52,18 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
       for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
       for (std::size_t i = perm.size(); i > 1; --i) std::swap(perm[i - 1], perm[rng.uniform_int(std::uint32_t(i))]);
       scene.sample_points(patch, pts, points);
-      std::uint16_t sky = 0, lost = 0;
+      std::uint16_t sky = 0, lost = 0, returned = 0;
       for (int r = 0; r < k; ++r) {
         const SurfacePoint& sp = points[r];
         const Vec3 n = back ? -sp.normal : sp.normal;
         const Point2 u = dirs[perm[r]];
         const Vec3 d = Frame::from_normal(n).to_world(sample_cosine_hemisphere(u.x, u.y));
-        const Hit h = caster.intersect(Ray::leaving(sp, d));
-        if (h.hit()) {
+        const Ray ray = Ray::leaving(sp, d);
+        const Hit h = caster.intersect(ray);
+        if (is_return(h, ray)) {
+          out[r] = to_itself;
+          ++returned;
+        } else if (h.hit()) {
           out[r] = side_index(h.patch, h.side);
         } else if (h.kind == HitKind::sky) {
           out[r] = to_sky;
@@ -70,6 +76,7 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
       ff.m_rays[s] = std::uint16_t(k);
       ff.m_sky[s] = sky;
       ff.m_lost[s] = lost;
+      ff.m_returned[s] = returned;
     }
     if (progress) progress->add(std::uint64_t(end - begin) * k);
   });
@@ -80,7 +87,7 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
     if (!ff.m_rays[s]) continue;
     for (int r = 0; r < k; ++r) {
       const std::uint32_t t = targets[s * k + r];
-      if (t < to_nothing) ++ff.m_offsets[t + 1];
+      if (t < to_itself) ++ff.m_offsets[t + 1];
     }
     ff.m_total_rays += ff.m_rays[s];
   }
@@ -91,7 +98,7 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
     if (!ff.m_rays[s]) continue;
     for (int r = 0; r < k; ++r) {
       const std::uint32_t t = targets[s * k + r];
-      if (t < to_nothing) ff.m_sources[fill[t]++] = std::uint32_t(s);
+      if (t < to_itself) ff.m_sources[fill[t]++] = std::uint32_t(s);
     }
   }
   return ff;
@@ -106,7 +113,7 @@ double FormFactors::factor(std::uint32_t from, std::uint32_t to) const {
 
 std::size_t FormFactors::memory_bytes() const {
   return m_offsets.size() * sizeof(std::uint64_t) + m_sources.size() * sizeof(std::uint32_t) +
-         3 * m_rays.size() * sizeof(std::uint16_t);
+         4 * m_rays.size() * sizeof(std::uint16_t);
 }
 
 }  // namespace sylva

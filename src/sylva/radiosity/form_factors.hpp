@@ -4,8 +4,10 @@
 // A patch side is index 2*patch + side (side 0 = front, the side the normal points to; 1 = back).
 // From each emitting side, K rays leave from stratified points of the patch in stratified
 // cosine-weighted directions around the side's normal, through the periodic tile. Each ray records what
-// it reaches: a side, the sky (it left through the top) or nothing (it left through the bottom, or was
-// lost after the wrap limit). F(i -> j) is then (rays of i reaching j) / K.
+// it reaches: a side, the sky (it left through the top), nothing (it left through the bottom, or was
+// lost after the wrap limit), or its own side again: a caster may return a ray to the point it left, at
+// distance 0 (a porous crown facet's emission, crowns/porous_caster.hpp), which is no interaction but
+// light to be emitted again. F(i -> j) is then (rays of i reaching j) / K.
 // The lists are kept inverted, per receiving side, so that a gather over them moves all bands at once
 // and conserves energy exactly: every ray of side i carries the same share B_i A_i / K of its flux.
 // They depend only on geometry: computed once, reused for every band, iteration and optical property.
@@ -37,6 +39,11 @@ class FormFactors {
   std::uint32_t rays(std::uint32_t side) const { return m_rays[side]; }
   std::uint32_t sky_hits(std::uint32_t side) const { return m_sky[side]; }
   std::uint32_t lost_hits(std::uint32_t side) const { return m_lost[side]; }
+  // Rays returned to the side they left, and their share of its K.
+  std::uint32_t returned_hits(std::uint32_t side) const { return m_returned[side]; }
+  double returned_fraction(std::uint32_t side) const {
+    return m_rays[side] ? double(m_returned[side]) / m_rays[side] : 0.0;
+  }
   // Cosine-weighted fraction of the side's hemisphere that sees the sky.
   double sky_fraction(std::uint32_t side) const { return m_rays[side] ? double(m_sky[side]) / m_rays[side] : 0.0; }
   // The sides whose rays reached `side`, one entry per ray, in increasing order.
@@ -54,7 +61,7 @@ class FormFactors {
   int m_k = 0;
   std::vector<std::uint64_t> m_offsets;
   std::vector<std::uint32_t> m_sources;
-  std::vector<std::uint16_t> m_rays, m_sky, m_lost;
+  std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;
   std::uint64_t m_total_rays = 0;
 };
 

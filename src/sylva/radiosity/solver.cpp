@@ -160,10 +160,17 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
   sol.irradiance = dh;
   sol.exitance.assign(sides * nb, 0.0);
   std::vector<double> db(sides * nb, 0.0), flux(sides * nb, 0.0);
+  // Rays returned to the side they left (porous crown facets, crowns/porous_caster.hpp) are emitted again
+  // unchanged in the next order: their flux per unit area, kept apart from the irradiance.
+  bool any_recycled = false;
+  for (std::size_t s = 0; s < sides && !any_recycled; ++s) any_recycled = ff.returned_hits(std::uint32_t(s)) > 0;
+  std::vector<double> recycled(any_recycled ? sides * nb : 0, 0.0);
   sol.residual.assign(nb, 1.0);
   Progress progress("radiosity", 0, "orders");
   for (int it = 1; it <= m_options.max_iterations; ++it) {
     scatter(po, n, nb, dh, db);
+    if (any_recycled)
+      for (std::size_t i = 0; i < sides * nb; ++i) db[i] += recycled[i];
     // Total exitance of this order and so far, per band (area-weighted).
     const auto order = reduce_chunks(sides, nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
       for (std::size_t s = b; s < en; ++s) {
@@ -211,6 +218,14 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
       e.reflected[k] += out_sky[k];
       e.lost[k] += out_sky[nb + k];
     }
+    // Rays returned to their side: the share f_s of this order's exitance is emitted again in the next.
+    if (any_recycled)
+      parallel_for_chunks(sides, 8192, [&](std::size_t b, std::size_t en, std::size_t) {
+        for (std::size_t s = b; s < en; ++s) {
+          const double f = ff.returned_fraction(std::uint32_t(s));
+          for (std::size_t k = 0; k < nb; ++k) recycled[s * nb + k] = f * db[s * nb + k];
+        }
+      });
     // Gather: every receiving side sums the flux of the rays that reached it.
     parallel_for_chunks(sides, 1024, [&](std::size_t b, std::size_t en, std::size_t) {
       std::vector<double> acc(nb);
@@ -232,6 +247,8 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
   if (!sol.converged) {
     // The last order was received but not scattered on: what it would emit is unconverged.
     scatter(po, n, nb, dh, db);
+    if (any_recycled)
+      for (std::size_t i = 0; i < sides * nb; ++i) db[i] += recycled[i];
     e.unconverged.assign(nb, 0.0);
     for (std::size_t s = 0; s < sides; ++s)
       for (std::size_t k = 0; k < nb; ++k) e.unconverged[k] += area[s / 2] * db[s * nb + k];

@@ -9,6 +9,8 @@
 // E_dir from the sun on the patch's sunlit part, V_j the side's sky view, F from Monte Carlo hit lists
 // (radiosity/form_factors.hpp). The series is summed order by order (Jacobi on the increments) for all
 // bands together until the relative change of the total exitance is below the tolerance in every band.
+// A ray that a caster returns to the side it left (a porous crown facet's emission, crowns/porous_caster.hpp)
+// is no interaction: its flux is emitted again by that side in the next order, not received as irradiance.
 // Every ray carries an equal share of its side's flux, so the discrete model conserves energy exactly:
 // absorbed + reflected + lost + unconverged = incident, to round-off.
 

@@ -57,4 +57,13 @@ struct Hit {
   SurfacePoint surface_point() const { return {point, normal, patch, triangle, image_dx, image_dy}; }
 };
 
+// Whether a hit is the ray returned to the side of the point it left, at distance 0: a caster's way of
+// saying that light leaving there along this direction does not leave (a porous crown facet's emission,
+// crowns/porous_caster.hpp). It is no interaction: callers emit that light again.
+inline bool is_return(const Hit& h, const Ray& r) {
+  return h.hit() && h.patch == r.exclude_patch && h.triangle == r.exclude_triangle && h.distance == 0 &&
+         h.image_dx == r.exclude_dx && h.image_dy == r.exclude_dy &&
+         (h.side == Side::front) == (dot(r.direction, h.normal) > 0);
+}
+
 }  // namespace sylva

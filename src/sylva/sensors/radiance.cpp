@@ -22,21 +22,27 @@ RadianceEvaluator::RadianceEvaluator(const Scene& scene, const RayCaster& caster
   }
 }
 
-void RadianceEvaluator::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
+double RadianceEvaluator::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
   // Cosine-weighted directions: each ray's share of the irradiance is pi L / m = B / m for a Lambertian
-  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi).
+  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi). A ray returned to the point
+  // (ray.hpp, is_return) brings no irradiance: it is the share of the side's own exitance emitted again.
   const Frame f = Frame::from_normal(n);
   const double w = 1.0 / m_gather;
+  double returned = 0;
   for (int k = 0; k < m_gather; ++k) {
     const Vec3 d = f.to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
-    const Hit h = m_caster.intersect(Ray::leaving(sp, d));
-    if (h.hit()) {
+    const Ray ray = Ray::leaving(sp, d);
+    const Hit h = m_caster.intersect(ray);
+    if (is_return(h, ray)) {
+      returned += w;
+    } else if (h.hit()) {
       const std::size_t idx = m_sol.at(h.patch, h.side, 0);
       for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sol.exitance[idx + b] * m_inv_eh[b];
     } else if (h.kind == HitKind::sky) {
       for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sky_over_eh[b];
     }
   }
+  return returned;
 }
 
 RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng) const {
@@ -69,8 +75,10 @@ RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> sin
     const Vec3 n_seen = h.side == Side::front ? sp.normal : -sp.normal;
     thread_local std::vector<double> hd;
     hd.assign(m_nb, 0.0);
-    gather(sp, n_seen, *rng, hd);
-    for (std::size_t b = 0; b < m_nb; ++b) multiple[b] = seen.reflectance[b] * hd[b];
+    // With returned rays (porous facets): B = B1 + rho H_d + tau H_d' + f B, f the share returned.
+    const double f = gather(sp, n_seen, *rng, hd);
+    for (std::size_t b = 0; b < m_nb; ++b)
+      multiple[b] = seen.reflectance[b] * hd[b] + f * m_sol.exitance[idx + b] * m_inv_eh[b];
     bool transmits = false;
     for (std::size_t b = 0; b < m_nb; ++b) transmits = transmits || other.transmittance[b] > 0;
     if (transmits) {

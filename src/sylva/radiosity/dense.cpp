@@ -1,6 +1,10 @@
 #include <sylva/radiosity/dense.hpp>
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <limits>
 
@@ -46,18 +50,29 @@ PatchSideOptics patch_side_optics(const Scene& scene, const std::vector<const Co
   return o;
 }
 
-// sum_i g[i] x[i] with four partial sums (in a fixed order, so the result does not depend on threads).
-double dot(const float* g, const double* x, std::size_t n) {
-  double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+// Two rows against one vector, s0 = g0 . x and s1 = g1 . x, reading x once for both (a patch's two sides):
+// the matrix streams from memory, x stays in cache. Four partial sums per row, in a fixed order, so the
+// result does not depend on threads.
+void dot2(const float* g0, const float* g1, const double* x, std::size_t n, double& s0, double& s1) {
+  double a0 = 0, a1 = 0, a2 = 0, a3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0;
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
-    a0 += double(g[i]) * x[i];
-    a1 += double(g[i + 1]) * x[i + 1];
-    a2 += double(g[i + 2]) * x[i + 2];
-    a3 += double(g[i + 3]) * x[i + 3];
+    const double x0 = x[i], x1 = x[i + 1], x2 = x[i + 2], x3 = x[i + 3];
+    a0 += double(g0[i]) * x0;
+    a1 += double(g0[i + 1]) * x1;
+    a2 += double(g0[i + 2]) * x2;
+    a3 += double(g0[i + 3]) * x3;
+    b0 += double(g1[i]) * x0;
+    b1 += double(g1[i + 1]) * x1;
+    b2 += double(g1[i + 2]) * x2;
+    b3 += double(g1[i + 3]) * x3;
   }
-  for (; i < n; ++i) a0 += double(g[i]) * x[i];
-  return (a0 + a1) + (a2 + a3);
+  for (; i < n; ++i) {
+    a0 += double(g0[i]) * x[i];
+    b0 += double(g1[i]) * x[i];
+  }
+  s0 = (a0 + a1) + (a2 + a3);
+  s1 = (b0 + b1) + (b2 + b3);
 }
 
 }  // namespace
@@ -90,6 +105,10 @@ DenseRadiositySolver::DenseRadiositySolver(const Scene& scene, const RayCaster& 
 
 DenseRadiositySolver::~DenseRadiositySolver() = default;
 
+void DenseRadiositySolver::Unmap::operator()(float* p) const {
+  if (p) munmap(p, bytes);
+}
+
 void DenseRadiositySolver::build_matrix(const std::vector<std::uint8_t>& emits) {
   const std::size_t n = m_scene.patch_count(), sides = 2 * n;
   const auto t0 = Clock::now();
@@ -102,12 +121,21 @@ void DenseRadiositySolver::build_matrix(const std::vector<std::uint8_t>& emits) 
   // Checked again here, now that the hit lists are held: the matrix alone must still fit.
   check_memory(dense_matrix_bytes(n),
                fmt::format("dense view-factor matrix of {} patches ({} x {} sides, float)", n, sides, sides));
-  m_matrix.reset(new float[sides * sides]);
+  // Mapped rather than new'd: a failure is a LimitError, not an OOM kill, and huge pages cut the cost of the
+  // page faults of the first touch, which on a virtual machine is most of the fill's time.
+  const std::size_t bytes = sides * sides * sizeof(float);
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED)
+    throw LimitError(fmt::format("dense view-factor matrix of {} patches: mapping {} failed: {}", n,
+                                 format_bytes(bytes), std::strerror(errno)));
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice only; without it the fill is slower, not wrong
+  m_matrix = std::unique_ptr<float[], Unmap>(static_cast<float*>(p), Unmap{bytes});
   m_sides = sides;
   std::vector<double> area(n);
   for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
   // Row j of G from side j's incoming list; its sources are sorted, so each run of one source is one entry,
-  // computed in double and rounded once. Every row is written (zeros included) by the thread that fills it.
+  // computed in double and rounded once. Every row is written, zeros included, though the mapping starts
+  // zeroed: pages never touched would all map the kernel's one zero page and make the matrix sparse in disguise.
   float* g = m_matrix.get();
   parallel_for_chunks(sides, 64, [&](std::size_t begin, std::size_t end, std::size_t) {
     for (std::size_t j = begin; j < end; ++j) {
@@ -209,17 +237,20 @@ RadiositySolution DenseRadiositySolver::solve(const OpticalTable& table, const I
   const float* g = m_matrix.get();
   // bt: the exitances by band, [band][side], the vector every row is dotted with.
   std::vector<double> b(sides * nb, 0.0), b_prev(sides * nb, 0.0), bt(nb * sides, 0.0), h(h0);
-  auto gather_row = [&](std::size_t s, double* out) {
-    const float* row = g + s * sides;
-    for (std::size_t k = 0; k < nb; ++k) out[s * nb + k] = h0[s * nb + k] + dot(row, &bt[k * sides], sides);
+  // h of patch i's two sides: h0 + G b over their two rows.
+  auto gather_patch = [&](std::size_t i) {
+    const float* front = g + (2 * i) * sides;
+    for (std::size_t k = 0; k < nb; ++k) {
+      double sf = 0, sb = 0;
+      dot2(front, front + sides, &bt[k * sides], sides, sf, sb);
+      h[(2 * i) * nb + k] = h0[(2 * i) * nb + k] + sf;
+      h[(2 * i + 1) * nb + k] = h0[(2 * i + 1) * nb + k] + sb;
+    }
   };
   // One Jacobi step over all sides: h = h0 + G b (b as in bt), then b = S h; b_prev keeps the old b.
   auto jacobi_step = [&]() {
     parallel_for_chunks(n, 32, [&](std::size_t begin, std::size_t end, std::size_t) {
-      for (std::size_t i = begin; i < end; ++i) {
-        gather_row(2 * i, h.data());
-        gather_row(2 * i + 1, h.data());
-      }
+      for (std::size_t i = begin; i < end; ++i) gather_patch(i);
     });
     b_prev.swap(b);
     for (std::size_t i = 0; i < n; ++i) scatter_patch(i, h.data(), b.data());
@@ -247,8 +278,7 @@ RadiositySolution DenseRadiositySolver::solve(const OpticalTable& table, const I
       b_prev = b;
       for (std::size_t i = 0; i < n; ++i) {
         if ((i & 1023) == 0) throw_if_cancelled("dense radiosity");
-        gather_row(2 * i, h.data());
-        gather_row(2 * i + 1, h.data());
+        gather_patch(i);
         scatter_patch(i, h.data(), b.data());
         for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
           for (std::size_t k = 0; k < nb; ++k) bt[k * sides + s] = b[s * nb + k];

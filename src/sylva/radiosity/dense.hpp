@@ -91,7 +91,12 @@ class DenseRadiositySolver {
   RadiosityOptions m_options;
   DenseIteration m_iteration;
   std::size_t m_sides = 0;
-  std::unique_ptr<float[]> m_matrix;              // row-major, [to][from]
+  // Anonymous memory mapped for the matrix (transparent huge pages asked for), unmapped by the deleter.
+  struct Unmap {
+    std::size_t bytes;
+    void operator()(float* p) const;
+  };
+  std::unique_ptr<float[], Unmap> m_matrix;       // row-major, [to][from]
   std::vector<double> m_sky_share, m_lost_share;  // per side: rays to the sky, to the bottom, over rays cast
   std::vector<std::uint8_t> m_emits;
   std::uint64_t m_ff_rays = 0;

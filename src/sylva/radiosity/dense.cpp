@@ -117,6 +117,14 @@ void DenseRadiositySolver::build_matrix(const std::vector<std::uint8_t>& emits) 
   const FormFactors ff = FormFactors::build(m_scene, m_caster, m_options.form_factors, emits, &cast);
   cast.finish();
   const auto t1 = Clock::now();
+  // Rays a caster returns to the side they left (porous crown facets) are emitted again by the hit-list
+  // solver; the matrix has no term for them yet, so such scenes are refused rather than solved wrongly.
+  for (std::size_t s = 0; s < sides; ++s)
+    if (ff.returned_hits(std::uint32_t(s)) > 0)
+      throw InputError(
+          fmt::format("dense radiosity: side {} (patch {}) has {} of {} rays returned to it (a porous "
+                      "crown facet); the dense solver does not model them, use the hit-list solver",
+                      s, s / 2, ff.returned_hits(std::uint32_t(s)), ff.rays(std::uint32_t(s))));
 
   // Checked again here, now that the hit lists are held: the matrix alone must still fit.
   check_memory(dense_matrix_bytes(n),

@@ -31,6 +31,9 @@
 // relative to the total, is below the tolerance in every band. The energy budget closes to float round-off
 // of G (about 1e-7 of the incident flux): absorbed + reflected + lost + unconverged = incident.
 //
+// Not modelled: rays that a caster returns to the side they left (porous crown facets, crowns/): solve()
+// throws InputError for such a scene.
+//
 // Memory: 16 N^2 bytes for the matrix (1.6e9 bytes at 10,000 patches, 6.4e9 at 20,000); the
 // constructor refuses, with LimitError and the estimate, a scene whose matrix does not fit the memory limit
 // (core/resources.hpp) before anything is cast or allocated.

@@ -25,6 +25,7 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
   const std::pair<int, int> grid = stratified_grid(options.rays_per_side);
   const int nx = grid.first, ny = grid.second;
   const int k = std::min(65535, nx * ny);
+  const int tries = std::clamp(65535 / k, 1, 64);  // draws per ray when a caster returns rays (porous facets)
   if (sides > std::size_t(to_itself) - 1) throw LimitError(fmt::format("{} patch sides exceed the 32-bit side index", sides));
 
   FormFactors ff;
@@ -52,17 +53,29 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
       for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
       for (std::size_t i = perm.size(); i > 1; --i) std::swap(perm[i - 1], perm[rng.uniform_int(std::uint32_t(i))]);
       scene.sample_points(patch, pts, points);
-      std::uint16_t sky = 0, lost = 0, returned = 0;
+      std::uint32_t sky = 0, lost = 0, returned = 0, attempts = 0;
       for (int r = 0; r < k; ++r) {
-        const SurfacePoint& sp = points[r];
-        const Vec3 n = back ? -sp.normal : sp.normal;
-        const Point2 u = dirs[perm[r]];
-        const Vec3 d = Frame::from_normal(n).to_world(sample_cosine_hemisphere(u.x, u.y));
-        const Ray ray = Ray::leaving(sp, d);
-        const Hit h = caster.intersect(ray);
-        if (is_return(h, ray)) {
-          out[r] = to_itself;
+        SurfacePoint sp = points[r];
+        Point2 u = dirs[perm[r]];
+        Hit h;
+        bool came_back = false;
+        // A ray returned to the side (ray.hpp, is_return) is drawn again, up to `tries` times, from a new
+        // point in a new direction: the side's K rays leave, and the returns are counted for the solver.
+        for (int t = 0; t < tries; ++t) {
+          if (t > 0) {
+            sp = scene.sample_point(patch, rng.uniform(), rng.uniform());
+            u = {rng.uniform(), rng.uniform()};
+          }
+          const Vec3 n = back ? -sp.normal : sp.normal;
+          const Ray ray = Ray::leaving(sp, Frame::from_normal(n).to_world(sample_cosine_hemisphere(u.x, u.y)));
+          h = caster.intersect(ray);
+          ++attempts;
+          came_back = is_return(h, ray);
+          if (!came_back) break;
           ++returned;
+        }
+        if (came_back) {
+          out[r] = to_itself;
         } else if (h.hit()) {
           out[r] = side_index(h.patch, h.side);
         } else if (h.kind == HitKind::sky) {
@@ -73,10 +86,18 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
           ++lost;
         }
       }
-      ff.m_rays[s] = std::uint16_t(k);
-      ff.m_sky[s] = sky;
-      ff.m_lost[s] = lost;
-      ff.m_returned[s] = returned;
+      if (returned == attempts) {
+        // Nothing left this side (it intercepts next to nothing): its light is counted as lost rather
+        // than returned for ever.
+        for (int r = 0; r < k; ++r) out[r] = to_nothing;
+        lost = std::uint32_t(k);
+        returned = 0;
+        attempts = std::uint32_t(k);
+      }
+      ff.m_rays[s] = std::uint16_t(attempts);
+      ff.m_sky[s] = std::uint16_t(sky);
+      ff.m_lost[s] = std::uint16_t(lost);
+      ff.m_returned[s] = std::uint16_t(returned);
     }
     if (progress) progress->add(std::uint64_t(end - begin) * k);
   });

@@ -7,7 +7,9 @@
 // it reaches: a side, the sky (it left through the top), nothing (it left through the bottom, or was
 // lost after the wrap limit), or its own side again: a caster may return a ray to the point it left, at
 // distance 0 (a porous crown facet's emission, crowns/porous_caster.hpp), which is no interaction but
-// light to be emitted again. F(i -> j) is then (rays of i reaching j) / K.
+// light to be emitted again. Such a ray is drawn again (new point, new direction) up to 64 times, so
+// that K rays leave; rays(i) then counts every draw and returned_hits(i) the returns, and
+// F(i -> j) = (rays of i reaching j) / rays(i). A side none of whose rays leave has them counted lost.
 // The lists are kept inverted, per receiving side, so that a gather over them moves all bands at once
 // and conserves energy exactly: every ray of side i carries the same share B_i A_i / K of its flux.
 // They depend only on geometry: computed once, reused for every band, iteration and optical property.

@@ -161,16 +161,36 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
   sol.exitance.assign(sides * nb, 0.0);
   std::vector<double> db(sides * nb, 0.0), flux(sides * nb, 0.0);
   // Rays returned to the side they left (porous crown facets, crowns/porous_caster.hpp) are emitted again
-  // unchanged in the next order: their flux per unit area, kept apart from the irradiance.
-  bool any_recycled = false;
-  for (std::size_t s = 0; s < sides && !any_recycled; ++s) any_recycled = ff.returned_hits(std::uint32_t(s)) > 0;
-  std::vector<double> recycled(any_recycled ? sides * nb : 0, 0.0);
+  // unchanged, a share f_s of every emission, so the side's exitance is what it scatters over (1 - f_s):
+  // the geometric series of the returns summed at once. Only the rays that leave carry flux out.
+  std::vector<double> re_emission;
+  for (std::size_t s = 0; s < sides; ++s)
+    if (ff.returned_hits(std::uint32_t(s)) > 0) {
+      if (re_emission.empty()) re_emission.assign(sides, 1.0);
+      re_emission[s] = 1.0 / (1.0 - ff.returned_fraction(std::uint32_t(s)));
+    }
+  const auto emit_again = [&](std::vector<double>& b) {
+    if (re_emission.empty()) return;
+    for (std::size_t s = 0; s < sides; ++s)
+      for (std::size_t k = 0; k < nb; ++k) b[s * nb + k] *= re_emission[s];
+  };
+  sol.re_emission = re_emission;
+  // The flux an order's exitance sends out of its sides (the returns stay), W per band.
+  const auto leaving = [&](const std::vector<double>& b) {
+    std::vector<double> out(nb, 0.0);
+    for (std::size_t s = 0; s < sides; ++s) {
+      const double a = area[s / 2] / (re_emission.empty() ? 1.0 : re_emission[s]);
+      for (std::size_t k = 0; k < nb; ++k) out[k] += a * b[s * nb + k];
+    }
+    return out;
+  };
+  // exitance_direct1 stays the first emission (S_d): the BRF sensor's single scattering at a point; what
+  // the returns add to it is counted with the multiple scattering.
   sol.residual.assign(nb, 1.0);
   Progress progress("radiosity", 0, "orders");
   for (int it = 1; it <= m_options.max_iterations; ++it) {
     scatter(po, n, nb, dh, db);
-    if (any_recycled)
-      for (std::size_t i = 0; i < sides * nb; ++i) db[i] += recycled[i];
+    emit_again(db);
     // Total exitance of this order and so far, per band (area-weighted).
     const auto order = reduce_chunks(sides, nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
       for (std::size_t s = b; s < en; ++s) {
@@ -193,7 +213,7 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
     sol.iterations = it;
     progress.add(1);
     if (done) {
-      e.unconverged = order;
+      e.unconverged = leaving(db);
       sol.converged = true;
       break;
     }
@@ -218,14 +238,6 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
       e.reflected[k] += out_sky[k];
       e.lost[k] += out_sky[nb + k];
     }
-    // Rays returned to their side: the share f_s of this order's exitance is emitted again in the next.
-    if (any_recycled)
-      parallel_for_chunks(sides, 8192, [&](std::size_t b, std::size_t en, std::size_t) {
-        for (std::size_t s = b; s < en; ++s) {
-          const double f = ff.returned_fraction(std::uint32_t(s));
-          for (std::size_t k = 0; k < nb; ++k) recycled[s * nb + k] = f * db[s * nb + k];
-        }
-      });
     // Gather: every receiving side sums the flux of the rays that reached it.
     parallel_for_chunks(sides, 1024, [&](std::size_t b, std::size_t en, std::size_t) {
       std::vector<double> acc(nb);
@@ -247,11 +259,8 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
   if (!sol.converged) {
     // The last order was received but not scattered on: what it would emit is unconverged.
     scatter(po, n, nb, dh, db);
-    if (any_recycled)
-      for (std::size_t i = 0; i < sides * nb; ++i) db[i] += recycled[i];
-    e.unconverged.assign(nb, 0.0);
-    for (std::size_t s = 0; s < sides; ++s)
-      for (std::size_t k = 0; k < nb; ++k) e.unconverged[k] += area[s / 2] * db[s * nb + k];
+    emit_again(db);
+    e.unconverged = leaving(db);
   }
   e.absorbed.assign(m_scene.components().size(), std::vector<double>(nb, 0.0));
   for (std::size_t i = 0; i < n; ++i) {

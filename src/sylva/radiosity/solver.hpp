@@ -10,7 +10,8 @@
 // (radiosity/form_factors.hpp). The series is summed order by order (Jacobi on the increments) for all
 // bands together until the relative change of the total exitance is below the tolerance in every band.
 // A ray that a caster returns to the side it left (a porous crown facet's emission, crowns/porous_caster.hpp)
-// is no interaction: its flux is emitted again by that side in the next order, not received as irradiance.
+// is no interaction: that side emits the light again, a share f of every emission, so its exitance is
+// what it scatters divided by 1 - f (the returns' geometric series), and only rays that leave carry it.
 // Every ray carries an equal share of its side's flux, so the discrete model conserves energy exactly:
 // absorbed + reflected + lost + unconverged = incident, to round-off.
 
@@ -64,6 +65,9 @@ struct RadiositySolution {
   std::vector<double> direct_irradiance;  // E_dir: from the sun, unscattered
   std::vector<double> exitance_direct1;   // first-order exitance from the direct sun (single scattering)
   DirectSun direct;                       // sunlit fractions
+  // Per side: 1 / (1 - f), f the share of its rays returned to it (porous facets, emitted again); empty
+  // if no side has returns. exitance includes the re-emission, exitance_direct1 does not.
+  std::vector<double> re_emission;
   EnergyBudget energy;
   int iterations = 0;                     // orders of scattering summed
   std::vector<double> residual;           // last relative change of total exitance, per band

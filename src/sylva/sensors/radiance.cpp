@@ -1,5 +1,6 @@
 #include <sylva/sensors/radiance.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -22,27 +23,21 @@ RadianceEvaluator::RadianceEvaluator(const Scene& scene, const RayCaster& caster
   }
 }
 
-double RadianceEvaluator::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
+void RadianceEvaluator::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
   // Cosine-weighted directions: each ray's share of the irradiance is pi L / m = B / m for a Lambertian
-  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi). A ray returned to the point
-  // (ray.hpp, is_return) brings no irradiance: it is the share of the side's own exitance emitted again.
+  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi).
   const Frame f = Frame::from_normal(n);
   const double w = 1.0 / m_gather;
-  double returned = 0;
   for (int k = 0; k < m_gather; ++k) {
     const Vec3 d = f.to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
-    const Ray ray = Ray::leaving(sp, d);
-    const Hit h = m_caster.intersect(ray);
-    if (is_return(h, ray)) {
-      returned += w;
-    } else if (h.hit()) {
+    const Hit h = m_caster.intersect(Ray::leaving(sp, d));
+    if (h.hit()) {
       const std::size_t idx = m_sol.at(h.patch, h.side, 0);
       for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sol.exitance[idx + b] * m_inv_eh[b];
     } else if (h.kind == HitKind::sky) {
       for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sky_over_eh[b];
     }
   }
-  return returned;
 }
 
 RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng) const {
@@ -70,15 +65,25 @@ RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> sin
     single[b] = lit ? m_sun_over_eh[b] * std::abs(cn) * chi : 0.0;
     multiple[b] = (m_sol.exitance[idx + b] - m_sol.exitance_direct1[idx + b]) * m_inv_eh[b];
   }
-  if (m_gather > 0 && rng) {
+  // A side whose rays come back to it (a porous facet) emits its light again, r = f / (1 - f) times what
+  // it first scatters. The gather would need the share returned at the point, which a ray or two cannot
+  // tell, so the solution's patch mean is used there; but the single scattering emitted again is the
+  // point's own, not the patch's mean (it is where the light was scattered).
+  const std::size_t s_seen = 2 * std::size_t(h.patch) + (h.side == Side::back ? 1 : 0);
+  const bool re_emits = !m_sol.re_emission.empty() &&
+                        (m_sol.re_emission[s_seen] > 1 || m_sol.re_emission[s_seen ^ 1u] > 1);
+  if (re_emits) {
+    const double r = m_sol.re_emission[s_seen] - 1;
+    for (std::size_t b = 0; b < m_nb; ++b)
+      multiple[b] = std::max(0.0, multiple[b] + r * (single[b] - m_sol.exitance_direct1[idx + b] * m_inv_eh[b]));
+  }
+  if (m_gather > 0 && rng && !re_emits) {
     // B - B1 at the point: rho_s H_d(s) + tau H_d(-s), H_d the diffuse (sky and scattered) irradiance.
     const Vec3 n_seen = h.side == Side::front ? sp.normal : -sp.normal;
     thread_local std::vector<double> hd;
     hd.assign(m_nb, 0.0);
-    // With returned rays (porous facets): B = B1 + rho H_d + tau H_d' + f B, f the share returned.
-    const double f = gather(sp, n_seen, *rng, hd);
-    for (std::size_t b = 0; b < m_nb; ++b)
-      multiple[b] = seen.reflectance[b] * hd[b] + f * m_sol.exitance[idx + b] * m_inv_eh[b];
+    gather(sp, n_seen, *rng, hd);
+    for (std::size_t b = 0; b < m_nb; ++b) multiple[b] = seen.reflectance[b] * hd[b];
     bool transmits = false;
     for (std::size_t b = 0; b < m_nb; ++b) transmits = transmits || other.transmittance[b] > 0;
     if (transmits) {

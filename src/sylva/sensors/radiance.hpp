@@ -43,9 +43,8 @@ class RadianceEvaluator {
   int m_gather = 0;
   std::vector<double> m_sky_over_eh;  // per band: E_sky / E_h, what a gather ray that reaches the sky brings
 
-  // Adds to `hd` the diffuse irradiance (per band, over E_h) on side `n` at `sp`, gathered by m_gather rays;
-  // returns the share of the rays returned to the point (ray.hpp, is_return), 0 on opaque patches.
-  double gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const;
+  // Adds to `hd` the diffuse irradiance (per band, over E_h) on side `n` at `sp`, gathered by m_gather rays.
+  void gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const;
 };
 
 }  // namespace sylva

@@ -25,7 +25,8 @@ scene:
       horizontal_radius: 1.4
       lai: 3.1                 # 75.3 m^2 of leaves per tree
       lad: spherical
-      facets: [8, 16]          # rings x segments: 128 facets per crown
+      facets: [8, 16]          # rings x segments: 128 facets per shell
+      shells: 2                # nested porous envelopes (the default)
       trunk_radius: 0.05
   ground: {facet: 0.5}
 sun: {zenith: 45, azimuth: 180}

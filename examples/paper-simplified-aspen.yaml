@@ -1,6 +1,7 @@
 # The study's first scene with its trees simplified (its section 4, Fig. 7): the three aspens of
 # paper-aspen-soil.yaml grown as there, then each replaced by an ellipsoidal porous crown with the same
-# envelope (height, crown base, crown diameter, centred on its leaves) and the same leaf area, over a trunk.
+# envelope (height, crown base, crown diameter, centred on its leaves), the same leaf area, the bark of its
+# branches and its measured clumping, over a trunk.
 # docs/paper-simplified.md compares the two runs.
 #   sylva run examples/paper-simplified-aspen.yaml -o out/simplified-aspen
 seed: 1
@@ -26,6 +27,7 @@ scene:
   crowns:
     - from: plants         # the trees above, simplified
       facets: [8, 16]
+      shells: 2            # nested porous envelopes (the default); 1 is the envelope alone
       trunk_radius: 0.05
       lad: spherical
   ground: {facet: 0.1}

@@ -7,15 +7,17 @@
 
 #include <cmath>
 #include <cstdio>
-
 #include <sylva/core/angles.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/crowns/crown.hpp>
 #include <sylva/crowns/porous_caster.hpp>
+#include <sylva/photon/compare.hpp>
+#include <sylva/photon/tracer.hpp>
 #include <sylva/radiosity/solver.hpp>
 #include <sylva/scene/ground.hpp>
+#include <sylva/sensors/brf.hpp>
 
 using namespace sylva;
 
@@ -26,9 +28,10 @@ struct OneCrown {
   Scene scene{Tile::centred(20, 20)};
   std::shared_ptr<CrownSet> set = std::make_shared<CrownSet>();
   std::unique_ptr<RayCaster> caster;
-  OneCrown(double leaf_area, const char* lad = "spherical") {
+  OneCrown(double leaf_area, const char* lad = "spherical", int shells = 1) {
     CrownSpec s;
     s.leaf_area = leaf_area;
+    s.shells = shells;
     s.trunk_radius = 0;
     s.rings = 12;
     s.segments = 24;
@@ -60,7 +63,8 @@ TEST(PorousCrown, GapFractionIsBeersLawOverTheChords) {
     for (double favd : {0.3, 1.5}) {
       OneCrown one(1.0, lad);
       const double leaf_area = favd * one.crown().envelope.volume();
-      OneCrown st(leaf_area, lad);
+      // Two nested shells (the default of experiment files) for one LAD: four crossings per line.
+      OneCrown st(leaf_area, lad, lad[0] == 's' ? 2 : 1);
       for (double zen : {0.0, 45.0, 80.0}) {
         const Vec3 d = direction_from_angles(radians(zen), radians(30));
         double expected = 0, variance = 0;
@@ -77,6 +81,8 @@ TEST(PorousCrown, GapFractionIsBeersLawOverTheChords) {
         });
         ASSERT_GT(crossing, 8000);
         EXPECT_NEAR(passed, expected, 4 * std::sqrt(variance) + 1) << lad << " favd " << favd << " zenith " << zen;
+        std::printf("%s favd %.1f zenith %2.0f: %d of %d rays passed, Beer's law %.1f\n", lad, favd, zen, passed,
+                    crossing, expected);
         EXPECT_EQ(occluded_mismatch, 0);
       }
     }
@@ -197,8 +203,10 @@ TEST(PorousCrown, EmissionOfAnOuterSideIsWeightedByWhatItWouldIntercept) {
       q.position = sp.position + sp.normal * (1e-9 * k);
       const Ray ray = Ray::leaving(q, d);
       const Hit h = st.caster->intersect(ray);
-      if (!h.hit()) ++escaped;
-      else returned += is_return(h, ray) && h.side == Side::front;
+      if (!h.hit())
+        ++escaped;
+      else
+        returned += is_return(h, ray) && h.side == Side::front;
     }
     EXPECT_EQ(escaped + returned, n);
     EXPECT_NEAR(double(escaped) / n, a, 4 * std::sqrt(a * (1 - a) / n) + 1e-3);
@@ -231,13 +239,13 @@ TEST(PorousCrown, DirectLightOnAFacetIsWhatItIntercepts) {
   EXPECT_GT(checked_inner, 5);
 }
 
-TEST(PorousCrown, EnergyClosesAndTheSunIsCountedOnce) {
-  // A periodic stand of porous crowns over soil: absorbed + reflected = incident to round-off, and the
-  // sun the patches receive equals the sun that falls on the tile (light intercepted by a facet does not
-  // also reach the ground, nor light passed through a crown its far side).
-  for (double lai : {0.3, 3.0}) {
-    Scene scene(Tile::centred(8, 8));
-    auto set = std::make_shared<CrownSet>();
+namespace {
+// A periodic 8 m stand of four porous crowns over soil (shells as given), two bands.
+struct PorousStand {
+  Scene scene{Tile::centred(8, 8)};
+  std::shared_ptr<CrownSet> set = std::make_shared<CrownSet>();
+  OpticalTable optics{BandSet({{"red", 671, {}}, {"nir", 867, {}}})};
+  PorousStand(double lai, int shells) {
     for (const Vec3& p : {Vec3{-2, -2, 0}, Vec3{2, -1.5, 0}, Vec3{-1.5, 2, 0}, Vec3{1.8, 2.2, 0}}) {
       CrownSpec s;
       s.base = p;
@@ -245,29 +253,78 @@ TEST(PorousCrown, EnergyClosesAndTheSunIsCountedOnce) {
       s.crown_base = 2;
       s.horizontal_radius = 1.3;
       s.leaf_area = lai * 64 / 4;
+      s.shells = shells;
       set->add(scene, s);
     }
     add_ground(scene, scene.add_component("soil"), 0.25, 0.0);
-    OpticalTable t(BandSet({{"red", 671, {}}, {"nir", 867, {}}}));
-    t.add(ComponentOptics::two_sided("leaf", BandValues({0.07, 0.51}), BandValues({0.03, 0.43})));
-    t.add(ComponentOptics::opaque("bark", BandValues({0.2, 0.5})));
-    t.add(ComponentOptics::ground("soil", BandValues({0.19, 0.56})));
-    Illumination l;
-    l.sun_zenith_deg = 40;
-    const auto caster = make_porous_caster(make_ray_caster(scene), scene, set, 5);
-    RadiosityOptions o;
-    o.sun_samples = 64;
-    RadiositySolver solver(scene, *caster, o);
-    const RadiositySolution r = solver.solve(t, l);
-    for (std::size_t b = 0; b < 2; ++b) {
-      EXPECT_NEAR(r.energy.closure(b) / r.energy.incident[b], 0.0, 1e-9);
-      EXPECT_NEAR(r.energy.incident[b] / r.energy.nominal_incident[b], 1.0, 0.01) << "lai " << lai;
-      double absorbed = 0;
-      for (const auto& a : r.energy.absorbed) absorbed += a[b];
-      // What the last order left unfollowed is below the solver's tolerance.
-      EXPECT_NEAR((absorbed + r.energy.reflected[b]) / r.energy.incident[b], 1.0, 1e-5);
-      std::printf("lai %.1f band %zu: incident / nominal %.5f, albedo %.4f\n", lai, b,
-                  r.energy.incident[b] / r.energy.nominal_incident[b], r.energy.albedo(b));
-    }
+    optics.add(ComponentOptics::two_sided("leaf", BandValues({0.07, 0.51}), BandValues({0.03, 0.43})));
+    optics.add(ComponentOptics::opaque("bark", BandValues({0.2, 0.5})));
+    optics.add(ComponentOptics::ground("soil", BandValues({0.19, 0.56})));
   }
+};
+}  // namespace
+
+TEST(PorousCrown, RadiosityAndPhotonsAgree) {
+  // The two solvers share only the porous caster: radiosity sums the returns to a facet as a geometric
+  // series (1 / (1 - f)), the photons are emitted again one by one. BRF within 3 combined standard
+  // errors or 3% (the BRF sensor takes a porous facet's multiple scattering as its patch mean, the
+  // photons see it point by point), albedo and absorption within 0.005 of the incident flux.
+  PorousStand st(1.0, 2);
+  const auto caster = make_porous_caster(make_ray_caster(st.scene), st.scene, st.set, 5);
+  Illumination l;
+  l.sun_zenith_deg = 40;
+  RadiosityOptions ro;
+  ro.sun_samples = 64;
+  RadiositySolver solver(st.scene, *caster, ro);
+  const RadiositySolution rad = solver.solve(st.optics, l);
+  ASSERT_TRUE(rad.converged);
+  ASSERT_FALSE(rad.re_emission.empty());
+  const auto views = plane_sweep(180, -60, 60, 20);
+  BrfSensorOptions so;
+  so.rays_per_view = 16384;
+  const auto brf = compute_brf(st.scene, *caster, st.optics, rad, l, views, so);
+  PhotonOptions po;
+  po.photons = 1 << 18;
+  const PhotonSolution pho = trace_photons(st.scene, *caster, st.optics, l, views, po);
+  for (const SolverComparison& c : compare_solvers(brf, pho.brf)) {
+    std::printf("band %zu vza %+3.0f: radiosity %.5f photons %.5f (%.2f sigma)\n", c.band, c.view.vza_deg,
+                c.brf_radiosity, c.brf_photon, c.sigmas());
+    EXPECT_LE(std::abs(c.difference), std::max(3 * c.combined_stderr, 0.03 * c.brf_photon))
+        << c.band << " " << c.view.vza_deg;
+  }
+  for (std::size_t b = 0; b < 2; ++b) {
+    EXPECT_NEAR(rad.energy.albedo(b), pho.energy.albedo(b), 0.005) << b;
+    for (std::size_t c = 0; c < st.scene.components().size(); ++c)
+      EXPECT_NEAR(rad.energy.absorbed_fraction(c, b), pho.energy.absorbed_fraction(c, b), 0.005) << b << " " << c;
+  }
+}
+
+TEST(PorousCrown, EnergyClosesAndTheSunIsCountedOnce) {
+  // A periodic stand of porous crowns over soil: absorbed + reflected = incident to round-off, and the
+  // sun the patches receive equals the sun that falls on the tile (light intercepted by a facet does not
+  // also reach the ground, nor light passed through a crown its far side).
+  for (double lai : {0.3, 3.0})
+    for (int shells : {1, 3}) {
+      PorousStand st(lai, shells);
+      Scene& scene = st.scene;
+      const auto& set = st.set;
+      const OpticalTable& t = st.optics;
+      Illumination l;
+      l.sun_zenith_deg = 40;
+      const auto caster = make_porous_caster(make_ray_caster(scene), scene, set, 5);
+      RadiosityOptions o;
+      o.sun_samples = 64;
+      RadiositySolver solver(scene, *caster, o);
+      const RadiositySolution r = solver.solve(t, l);
+      for (std::size_t b = 0; b < 2; ++b) {
+        EXPECT_NEAR(r.energy.closure(b) / r.energy.incident[b], 0.0, 1e-9);
+        EXPECT_NEAR(r.energy.incident[b] / r.energy.nominal_incident[b], 1.0, 0.01) << "lai " << lai;
+        double absorbed = 0;
+        for (const auto& a : r.energy.absorbed) absorbed += a[b];
+        // What the last order left unfollowed is below the solver's tolerance.
+        EXPECT_NEAR((absorbed + r.energy.reflected[b]) / r.energy.incident[b], 1.0, 1e-5);
+        std::printf("lai %.1f shells %d band %zu: incident / nominal %.5f, albedo %.4f\n", lai, shells, b,
+                    r.energy.incident[b] / r.energy.nominal_incident[b], r.energy.albedo(b));
+      }
+    }
 }

@@ -1,6 +1,7 @@
 #include <sylva/crowns/crown.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -26,7 +27,25 @@ double Crown::g(const Vec3& d) const {
   return g_table[i] * (1 - f) + g_table[i + 1] * f;
 }
 
-double Crown::gap(const Vec3& d, double s) const { return std::exp(-g(d) * favd * s); }
+double Crown::extinction(const Vec3& d) const { return clumping * (g(d) * favd + 0.25 * wood_density); }
+
+double Crown::gap(const Vec3& d, double s) const { return std::exp(-extinction(d) * s); }
+
+double Crown::interception(const Vec3& x, const Vec3& d) const {
+  std::array<double, 32> t{};
+  std::size_t n = 0;
+  double t0 = 0, t1 = 0;
+  if (envelope.crossing(x, d, t0, t1)) t[n++] = t0, t[n++] = t1;
+  for (const Ellipsoid& e : inner)
+    if (n + 2 <= t.size() && e.crossing(x, d, t0, t1)) t[n++] = t0, t[n++] = t1;
+  if (n == 0) return 0.0;
+  std::sort(t.begin(), t.begin() + n);
+  std::size_t i = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (std::abs(t[k]) < std::abs(t[i])) i = k;
+  const double lo = t[i > 0 ? i - 1 : i], hi = t[i + 1 < n ? i + 1 : i];
+  return 1 - std::exp(-extinction(d) * 0.5 * (hi - lo));
+}
 
 std::optional<std::uint32_t> CrownSet::crown_of_facet(PatchId p) const {
   if (p < m_first || p - m_first >= m_facet_owner.size()) return std::nullopt;
@@ -53,6 +72,40 @@ double CrownSet::leaf_area() const {
   return a;
 }
 
+double CrownSet::wood_area() const {
+  double a = 0;
+  for (const Crown& c : m_crowns) a += c.wood_area;
+  return a;
+}
+
+double CrownSet::wood_share() const {
+  double l = 0, w = 0;
+  for (const Crown& c : m_crowns)
+    if (c.wood_area > 0) l += c.leaf_area, w += c.wood_area;
+  return w > 0 ? w / (2 * l + w) : 0.0;
+}
+
+ComponentOptics crown_foliage_optics(const CrownSet& crowns, const ComponentOptics& leaf, const ComponentOptics& bark) {
+  for (const ComponentOptics* c : {&leaf, &bark})
+    if (c->one_sided)
+      throw InputError(fmt::format("crown foliage: material '{}' is one-sided (a ground); leaves and bark have two sides",
+                                   c->component));
+  const double f = crowns.wood_share();
+  ComponentOptics m = leaf;
+  m.component = crowns.components.foliage;
+  for (Side side : {Side::front, Side::back}) {
+    const SideOptics& l = leaf.side(side);
+    const SideOptics& b = bark.side(side);
+    std::vector<double> rho, tau;
+    for (std::size_t k = 0; k < l.reflectance.size(); ++k) {
+      rho.push_back((1 - f) * l.reflectance[k] + f * b.reflectance[k]);
+      tau.push_back((1 - f) * l.transmittance[k]);
+    }
+    (side == Side::front ? m.front : m.back) = SideOptics{BandValues(rho), BandValues(tau)};
+  }
+  return m;
+}
+
 const Crown& CrownSet::add(Scene& scene, const CrownSpec& s) {
   if (!(s.height > 0)) throw InputError(fmt::format("crown height {} m is not positive", s.height));
   if (!(s.crown_base >= 0)) throw InputError(fmt::format("crown base {} m is negative", s.crown_base));
@@ -62,6 +115,15 @@ const Crown& CrownSet::add(Scene& scene, const CrownSpec& s) {
     throw InputError(fmt::format("crown horizontal radius {} m is not positive", s.horizontal_radius));
   if (!(s.leaf_area >= 0) || !std::isfinite(s.leaf_area))
     throw InputError(fmt::format("crown leaf area {} m^2 is negative", s.leaf_area));
+  if (!(s.wood_area >= 0) || !std::isfinite(s.wood_area))
+    throw InputError(fmt::format("crown wood area {} m^2 is negative", s.wood_area));
+  if (!(s.clumping > 0 && s.clumping <= 1.5))
+    throw InputError(fmt::format("crown clumping index {} is outside (0, 1.5]", s.clumping));
+  if (s.shells < 1 || s.shells > 16) throw InputError(fmt::format("crown shells {} is outside [1, 16]", s.shells));
+  if (s.shells > 1 && scheme == CrownScheme::paper)
+    throw InputError("nested crown shells are for the porous scheme (the paper scheme labels one envelope)");
+  if (s.wood_area > 0 && scheme == CrownScheme::paper)
+    throw InputError("crowns with wood are for the porous scheme (the paper scheme's facets are leaves only)");
   if (!(s.trunk_radius >= 0)) throw InputError(fmt::format("trunk radius {} m is negative", s.trunk_radius));
   if (s.trunk_radius > 0 && (s.trunk_sides < 3 || s.trunk_sides > 1000))
     throw InputError(fmt::format("trunk sides {} is outside [3, 1000]", s.trunk_sides));
@@ -76,11 +138,14 @@ const Crown& CrownSet::add(Scene& scene, const CrownSpec& s) {
   Crown crown{Ellipsoid(shape)};
   crown.leaf_area = s.leaf_area;
   crown.favd = s.leaf_area / crown.envelope.volume();
+  crown.wood_area = s.wood_area;
+  crown.wood_density = s.wood_area / crown.envelope.volume();
+  crown.clumping = s.clumping;
   // G at exactly 90 degrees loses its precision in Ross's psi (tan of a rounded pi/2): 89.99 stands in.
   for (int deg = 0; deg <= 90; ++deg) crown.g_table.push_back(s.lad.g_function(radians(std::min(double(deg), 89.99))));
   crown.plant = std::uint32_t(m_crowns.size());
 
-  const ComponentId leaf = scene.add_component(components.leaf);
+  const ComponentId leaf = scene.add_component(s.wood_area > 0 ? components.foliage : components.leaf);
   const ComponentId bark = scene.add_component(components.bark);
   if (scheme == CrownScheme::paper)
     for (const std::string* n : {&components.transmitted, &components.absorbed, &components.shaded_soil})
@@ -91,6 +156,15 @@ const Crown& CrownSet::add(Scene& scene, const CrownSpec& s) {
   std::uint32_t organ = 0;
   for (const EllipsoidFacet& f : crown.envelope.facets())
     scene.add_polygon(std::span<const Vec3>(f.v.data(), std::size_t(f.count)), leaf, OrganId{crown.plant, organ++, 1});
+  for (int i = 1; i < s.shells; ++i) {
+    EllipsoidShape inner = shape;
+    const double f = double(s.shells - i) / s.shells;
+    inner.horizontal *= f;
+    inner.vertical *= f;
+    crown.inner.emplace_back(inner);
+    for (const EllipsoidFacet& f : crown.inner.back().facets())
+      scene.add_polygon(std::span<const Vec3>(f.v.data(), std::size_t(f.count)), leaf, OrganId{crown.plant, organ++, 1});
+  }
   crown.end_facet = PatchId(scene.patch_count());
   crown.first_trunk = crown.end_facet;
   if (s.trunk_radius > 0 && s.crown_base > 0) {
@@ -110,9 +184,82 @@ const Crown& CrownSet::add(Scene& scene, const CrownSpec& s) {
   return m_crowns.back();
 }
 
+namespace {
+
+// The clumping index that makes the simplified crown `s` pass as many of the rays through the realistic
+// tree `t` as the tree does (ConversionOptions, measure_gaps): the same number of lines intercepted.
+double measure_clumping(const Scene& scene, const RayCaster& caster, const PlantReport& t, const CrownSpec& s,
+                        int n, std::uint64_t& rays) {
+  CrownSet one;
+  one.components.leaf = "measure";
+  Scene probe(scene.tile());
+  CrownSpec spec = s;
+  spec.trunk_radius = 0;
+  spec.clumping = 1;
+  const Crown& c = one.add(probe, spec);
+  const EllipsoidShape& e = c.envelope.shape();
+  const double reach = 2 * std::max(e.horizontal, e.vertical) + 1;
+  std::vector<std::pair<double, double>> chords;  // (extinction at clumping 1 times the chord) per ray
+  double intercepted = 0;
+  for (double zen : {0.0, 20.0, 40.0, 60.0, 80.0})
+    for (double az : {0.0, 90.0, 180.0, 270.0}) {
+      if (zen == 0 && az > 0) continue;
+      const Vec3 d = direction_from_angles(radians(zen), radians(az));
+      const Frame f = Frame::from_normal(d);
+      const double k = c.extinction(d);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const double u = reach * ((i + 0.5) / n - 0.5), v = reach * ((j + 0.5) / n - 0.5);
+          const Vec3 o = e.centre + f.s * u + f.t * v - d * reach;
+          const double chord = c.envelope.chord(o, d);
+          // Walk the line through everything that is not this tree's above its crown base (other trees,
+          // its trunk below the crown), up to well past the envelope.
+          Ray r;
+          r.origin = o;
+          r.direction = d;
+          r.tmax = 2 * reach;
+          double travelled = 0;
+          bool blocked = false;
+          for (int step = 0; step < 10000; ++step) {
+            const Hit h = caster.intersect(r);
+            ++rays;
+            if (!h.hit()) break;
+            travelled += h.distance;
+            if (h.patch >= t.first_patch && h.patch < t.end_patch && (o + d * travelled).z > t.base.z + t.crown_base) {
+              blocked = true;
+              break;
+            }
+            const double left = r.tmax - h.distance;
+            r = Ray::leaving(h.surface_point(), d);
+            r.tmax = left;
+            if (!(left > 0)) break;
+          }
+          intercepted += blocked ? 1 : 0;
+          if (chord > 0) chords.emplace_back(k, chord);
+        }
+    }
+  if (chords.empty()) return 1.0;
+  // The simplified crown intercepts sum (1 - exp(-Omega k s)) of the same lines: as many as the tree.
+  const auto expected = [&](double omega) {
+    double sum = 0;
+    for (const auto& [k, chord] : chords) sum += 1 - std::exp(-omega * k * chord);
+    return sum;
+  };
+  double lo = 0.02, hi = 1.5;
+  if (expected(lo) >= intercepted) return lo;
+  if (expected(hi) <= intercepted) return hi;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (expected(mid) < intercepted ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
 std::vector<CrownSpec> simplify_trees(const Scene& scene, const std::vector<PlantReport>& trees,
                                       const std::string& leaf_component, const CrownSpec& prototype,
-                                      ConversionReport* report) {
+                                      const ConversionOptions& options, ConversionReport* report) {
   const auto leaf = scene.find_component(leaf_component);
   std::vector<CrownSpec> out;
   ConversionReport rep;
@@ -124,25 +271,39 @@ std::vector<CrownSpec> simplify_trees(const Scene& scene, const std::vector<Plan
     s.horizontal_radius = 0.5 * t.crown_diameter;
     // The crown's axis through the middle of its leaves' horizontal extent.
     Bounds b;
-    double area = 0;
+    double area = 0, wood = 0;
     for (PatchId p = t.first_patch; p < t.end_patch; ++p) {
       const Patch& patch = scene.patch(p);
-      if (!leaf || patch.component != *leaf) continue;
+      if (!leaf || patch.component != *leaf) {
+        if (patch.centroid.z > t.base.z + t.crown_base) wood += patch.area;
+        continue;
+      }
       area += patch.area;
       b.extend(patch.centroid);
+    }
+    if (options.keep_wood) {
+      s.wood_area = wood;
+      rep.wood_area += wood;
     }
     if (!b.empty()) {
       s.offset_x = 0.5 * (b.lo.x + b.hi.x) - t.base.x;
       s.offset_y = 0.5 * (b.lo.y + b.hi.y) - t.base.y;
     }
     s.leaf_area = area;
+    if (options.measure_gaps) {
+      s.clumping = measure_clumping(scene, *options.measure_gaps, t, s, options.gap_rays, rep.gap_rays);
+      rep.clumping_min = std::min(out.empty() ? s.clumping : rep.clumping_min, s.clumping);
+      rep.clumping_max = std::max(out.empty() ? s.clumping : rep.clumping_max, s.clumping);
+      rep.clumping_mean = (out.empty() ? 0.0 : rep.clumping_mean) + s.clumping;
+    }
     rep.realistic_patches += t.end_patch - t.first_patch;
     rep.realistic_leaf_area += area;
     rep.simplified_leaf_area += area;
     const std::size_t trunk = s.trunk_radius > 0 && s.crown_base > 0 ? std::size_t(s.trunk_sides) : 0;
-    rep.simplified_patches += std::size_t(s.rings) * s.segments + trunk;
+    rep.simplified_patches += std::size_t(s.rings) * s.segments * s.shells + trunk;
     out.push_back(s);
   }
+  if (options.measure_gaps && !out.empty()) rep.clumping_mean /= double(out.size());
   if (report) *report = rep;
   return out;
 }

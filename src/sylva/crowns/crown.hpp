@@ -4,6 +4,16 @@
 // density FAVD = leaf area / crown volume (m^2/m^3) and a leaf angle distribution, whose G-function gives
 // the gap probability through the crown along a direction Omega over a chord of length s,
 //   P(Omega, s) = exp(-G(Omega) FAVD s)        (Beer's law for a turbid crown; Nilson 1971).
+// A crown may also hold woody parts (the branches of a converted tree): W m^2 of bark surface, randomly
+// oriented convex pieces whose mean projection is a quarter of their surface (Cauchy), so that
+//   P(Omega, s) = exp(-(G(Omega) FAVD + W / (4 V)) s),
+// and its facets then carry the mixed optics of leaves and bark (crown_foliage_optics below). Real crowns
+// are clumped (leaves on shoots, shoots on branches) and let more light through than a random medium of
+// the same density: a clumping index Omega_c <= 1 multiplies the exponent (Nilson 1971), measured on the
+// realistic tree when one is converted (simplify_trees).
+// Porous crowns may be M nested shells of facets (the envelope and M - 1 scaled copies inside it), so that
+// light scattered inside a crown crosses the foliage outside it on its way out, as in a turbid volume;
+// M = 1 is the envelope alone.
 // Two schemes turn that into optics of the facets (docs/paper-simplified.md):
 //   porous (default): a ray meeting the crown passes it with P along its own chord, or scatters on the
 //     facet it met with the leaf optics (crowns/porous_caster.hpp);
@@ -21,6 +31,8 @@
 #include <sylva/crowns/ellipsoid.hpp>
 #include <sylva/plants/lad.hpp>
 #include <sylva/plants/plant_model.hpp>
+#include <sylva/raycast/ray_caster.hpp>
+#include <sylva/scene/optics.hpp>
 #include <sylva/scene/scene.hpp>
 
 namespace sylva {
@@ -37,6 +49,7 @@ struct CrownComponents {
   std::string transmitted = "transmitted_leaf";  // paper scheme: rho 0, tau 1
   std::string absorbed = "absorbed_leaf";        // paper scheme: rho 0, tau 0
   std::string shaded_soil = "shaded_soil";       // paper scheme: ground in a crown's shadow, rho 0
+  std::string foliage = "crown_foliage";         // porous facets of crowns with wood: leaves and bark mixed
 };
 
 // One simplified tree.
@@ -48,17 +61,24 @@ struct CrownSpec {
   double horizontal_radius = 1.4;  // m, horizontal semi-axis of the crown
   double offset_x = 0, offset_y = 0;  // m, crown axis relative to the trunk (east, north)
   double leaf_area = 0;         // m^2, one-sided (FAVD = leaf area / polyhedron volume)
+  double wood_area = 0;         // m^2, bark surface of the branches inside the crown (porous scheme)
+  double clumping = 1;          // clumping index of the crown's foliage, in (0, 1.5]
   double trunk_radius = 0.05;   // m; 0 for no trunk
   int trunk_sides = 6;          // facets of the trunk cylinder
   int rings = 8, segments = 16; // crown facet resolution (crowns/ellipsoid.hpp)
+  int shells = 1;               // nested porous envelopes (porous scheme), in [1, 16]
   LeafAngleDistribution lad = LeafAngleDistribution::named("spherical");
 };
 
 // A crown as built into a scene.
 struct Crown {
   Ellipsoid envelope;
+  std::vector<Ellipsoid> inner;  // the inner shells, outermost first: the envelope scaled by (M - i) / M
   double leaf_area = 0;  // m^2
   double favd = 0;       // m^2/m^3
+  double wood_area = 0;  // m^2, bark surface inside the crown
+  double wood_density = 0;  // m^2/m^3, wood_area / volume
+  double clumping = 1;      // Omega_c
   std::vector<double> g_table;  // G(theta) at theta = 0, 1, ..., 90 degrees (|cos| symmetric)
   PatchId first_facet = 0, end_facet = 0;  // its facets in the scene, [first, end)
   PatchId first_trunk = 0, end_trunk = 0;  // its trunk patches
@@ -67,8 +87,15 @@ struct Crown {
   explicit Crown(const Ellipsoid& e) : envelope(e) {}
   // Ross's G for a direction (unit vector, either way along the line).
   double g(const Vec3& d) const;
-  // Gap probability along unit direction d over a chord of s metres: exp(-G(d) FAVD s).
+  // Extinction coefficient along d, 1/m: Omega_c (G(d) FAVD + wood_density / 4).
+  double extinction(const Vec3& d) const;
+  // Gap probability along unit direction d over a chord of s metres: exp(-extinction(d) s).
   double gap(const Vec3& d, double s) const;
+  // What a facet of the crown at x (crown frame: the image nearest the crown) intercepts along the line
+  // of direction d: the line crosses the shells at t_1 < ... < t_n; the facet at t_i holds the foliage
+  // of half of each segment next to it, a = 1 - exp(-extinction(d) (t_(i+1) - t_(i-1)) / 2), the ends
+  // clamped (t_0 = t_1, t_(n+1) = t_n). The crossings of a line multiply to exp(-extinction(d) chord).
+  double interception(const Vec3& x, const Vec3& d) const;
 };
 
 // The simplified trees of a scene and which patch belongs to which crown.
@@ -84,9 +111,14 @@ class CrownSet {
   std::size_t facet_count() const;
   std::size_t patch_count() const;  // facets and trunks
   double leaf_area() const;
+  double wood_area() const;
+  // Of what the crowns with wood intercept, averaged over directions, the share the wood takes:
+  // (W / 4) / (L / 2 + W / 4) = W / (2 L + W) over those crowns (any LAD averages G to 1/2). 0 without wood.
+  double wood_share() const;
 
-  // Appends a tree to the scene (components added by name); throws InputError naming the value for
-  // negative or zero sizes, a crown base at or above the height, a negative leaf area.
+  // Appends a tree to the scene (components added by name; its facets are components.foliage if it has
+  // wood, components.leaf otherwise); throws InputError naming the value for negative or zero sizes, a
+  // crown base at or above the height, a negative leaf or wood area, wood in the paper scheme.
   const Crown& add(Scene& scene, const CrownSpec& spec);
 
  private:
@@ -99,13 +131,34 @@ class CrownSet {
 // envelope (height and crown base from the tree, horizontal semi-axis half its crown diameter, the axis
 // through the middle of its leaves' horizontal extent) and the same leaf area (of `leaf_component`); the
 // rest (resolution, trunk, LAD) from `prototype`. Reports the patch counts before and after.
+//   keep_wood: the surface of the tree's other patches (bark) whose centroids lie above its crown base
+//     becomes the crown's wood_area.
+//   measure_gaps: a caster of `scene` (open, not periodic) through which each tree's gap fraction is
+//     measured: parallel rays over its envelope from `gap_directions` directions (zeniths 0-80 degrees),
+//     `gap_rays` x `gap_rays` per direction, on a square that covers the crown with a margin; a ray is
+//     intercepted if it meets a patch of the tree above its crown base (leaves outside the envelope
+//     too). The clumping index is the Omega_c for which the simplified crown, by Beer's law over the
+//     same lines' chords, intercepts as many (bisection in [0.02, 1.5]): the same projected
+//     interception, direction by direction on average.
+struct ConversionOptions {
+  bool keep_wood = false;
+  const RayCaster* measure_gaps = nullptr;
+  int gap_rays = 48;
+};
 struct ConversionReport {
   std::size_t realistic_patches = 0, simplified_patches = 0;  // trees only (no ground)
   double realistic_leaf_area = 0, simplified_leaf_area = 0;  // m^2
+  double wood_area = 0;  // m^2, bark above the crown bases, kept in the crowns (keep_wood)
+  double clumping_min = 1, clumping_max = 1, clumping_mean = 1;  // measured (measure_gaps)
+  std::uint64_t gap_rays = 0;  // rays cast to measure them
   double reduction() const { return simplified_patches ? double(realistic_patches) / simplified_patches : 0.0; }
 };
 std::vector<CrownSpec> simplify_trees(const Scene& scene, const std::vector<PlantReport>& trees,
                                       const std::string& leaf_component, const CrownSpec& prototype,
-                                      ConversionReport* report = nullptr);
+                                      const ConversionOptions& options = {}, ConversionReport* report = nullptr);
+
+// The optics of crown_foliage: per band and side, rho = (1 - f) rho_leaf + f rho_bark and
+// tau = (1 - f) tau_leaf, f = crowns.wood_share(). InputError if leaf or bark is one-sided.
+ComponentOptics crown_foliage_optics(const CrownSet& crowns, const ComponentOptics& leaf, const ComponentOptics& bark);
 
 }  // namespace sylva

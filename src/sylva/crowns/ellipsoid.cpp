@@ -86,16 +86,24 @@ double Ellipsoid::exit_distance(const Vec3& p, const Vec3& d) const {
   return std::isfinite(t) ? std::max(0.0, t) : 0.0;
 }
 
-double Ellipsoid::chord(const Vec3& p, const Vec3& d) const {
+bool Ellipsoid::crossing(const Vec3& p, const Vec3& d, double& t_in, double& t_out) const {
   // Clip the line against every half-space (the slab method for a convex polyhedron).
   double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < m_plane_n.size(); ++k) {
     const double nd = dot(m_plane_n[k], d), gap = m_plane_d[k] - dot(m_plane_n[k], p);
     if (nd > 0) t1 = std::min(t1, gap / nd);
     else if (nd < 0) t0 = std::max(t0, gap / nd);
-    else if (gap < 0) return 0.0;
+    else if (gap < 0) return false;
   }
-  return t1 > t0 ? t1 - t0 : 0.0;
+  if (!(t1 > t0)) return false;
+  t_in = t0;
+  t_out = t1;
+  return true;
+}
+
+double Ellipsoid::chord(const Vec3& p, const Vec3& d) const {
+  double t0 = 0, t1 = 0;
+  return crossing(p, d, t0, t1) ? t1 - t0 : 0.0;
 }
 
 }  // namespace sylva

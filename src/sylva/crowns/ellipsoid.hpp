@@ -52,6 +52,8 @@ class Ellipsoid {
   // The chord of the whole line through p along d, entry to exit (m); 0 if the line misses the crown.
   // Works for any p, inside or outside.
   double chord(const Vec3& p, const Vec3& d) const;
+  // Where the line p + t d enters and leaves the polyhedron (t_in < t_out, m); false if it misses.
+  bool crossing(const Vec3& p, const Vec3& d, double& t_in, double& t_out) const;
 
  private:
   EllipsoidShape m_shape;

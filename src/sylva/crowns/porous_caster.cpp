@@ -76,9 +76,9 @@ class PorousCaster final : public RayCaster {
     return {p.x - std::round((p.x - o.x) / sx) * sx, p.y - std::round((p.y - o.y) / sy) * sy, p.z};
   }
 
-  // a(x, d) = 1 - exp(-G FAVD s / 2) for a facet point x of the crown, s the chord of the line through x.
+  // a(x, d) for a facet point x of the crown (Crown::interception).
   double interception(const Crown& c, const Vec3& x, const Vec3& d) const {
-    return 1 - c.gap(d, 0.5 * c.envelope.chord(local(x, c), d));
+    return c.interception(local(x, c), d);
   }
 
   Hit walk(const Ray& ray, std::uint64_t h, std::uint32_t k) const {

@@ -4,12 +4,11 @@
 // fractions, the BRF sensor and the photon tracer all see porous crowns through the interface they
 // already use.
 //
-// The rule (docs/paper-simplified.md, "The porous scheme"): two thin layers. A crown is a convex envelope
-// of facets; every line through it crosses the envelope twice, and each facet stands for the half of the
-// crown's foliage on its side of the chord. A facet crossed by a line along d at a point x therefore
-// intercepts, from either side, with
-//   a(x, d) = 1 - exp(-G(d) FAVD s / 2),   s the chord of the whole line through x along d,
-// so that the two crossings of a line pass it with exp(-G FAVD s) (Beer's law over the chord), light
+// The rule (docs/paper-simplified.md, "The porous scheme"): thin layers. A crown is M nested convex shells of
+// facets (M = 1: the envelope alone); a line along d crosses them at t_1 < ... < t_n, and the facet at t_i
+// stands for the foliage of half of each segment next to it: it intercepts, from either side,
+//   a(x, d) = 1 - exp(-k(d) (t_(i+1) - t_(i-1)) / 2)   (Crown::interception; the ends clamped),
+// so that the crossings of a line pass it with exp(-k chord) (Beer's law over the crown), light
 // transmitted into a crown crosses the rest of it as light in a turbid crown would, and nothing is
 // trapped inside. The same a(x, d) weighs everything a facet does:
 //   - intersect(): every facet met (front or back, of any crown) stops the ray with a, else the ray goes
@@ -17,9 +16,9 @@
 //     otherwise returned to the side it left (a hit on that patch and side at distance 0): by
 //     reciprocity a layer that intercepts light arriving along -d with a(d) sends light along d in
 //     proportion to a(d). A returned ray is not an interaction: the light is emitted again (the
-//     radiosity solver, the photon tracer and the BRF sensor's gather re-emit it unchanged: no light is
+//     radiosity solver sums the returns as a series, the photon tracer re-emits the photon): no light is
 //     absorbed by a return, and a side of exitance B, seen along -d with probability a(d), shows the
-//     radiance B / pi).
+//     radiance B / pi.
 //   - occluded(): "does the light arriving along -d reach this point and interact with it here": from a
 //     facet, the point itself is passed with 1 - a (counts as in shadow); then every facet met on the
 //     way passes with 1 - a, as in intersect(). The direct sun on a facet's side is E_sun |cos| a times

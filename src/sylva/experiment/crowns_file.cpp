@@ -47,7 +47,8 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       n.transmitted = c.get_or<std::string>("transmitted", n.transmitted);
       n.absorbed = c.get_or<std::string>("absorbed", n.absorbed);
       n.shaded_soil = c.get_or<std::string>("shaded_soil", n.shaded_soil);
-      c.finish({"leaf", "bark", "transmitted", "absorbed", "shaded_soil"});
+      n.foliage = c.get_or<std::string>("foliage", n.foliage);
+      c.finish({"leaf", "bark", "transmitted", "absorbed", "shaded_soil", "foliage"});
     }
     first = false;
 
@@ -60,6 +61,14 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
         e.fail("facets", fmt::format("segments {} is not a whole number in [3, 1000]", f[1]));
       proto.rings = int(f[0]);
       proto.segments = int(f[1]);
+    }
+    proto.shells = set->scheme == CrownScheme::porous ? 2 : 1;
+    if (e.has("shells")) {
+      const double m = e.get_number("shells", 1, 16);
+      if (m != std::floor(m)) e.fail("shells", fmt::format("{} is not a whole number", m));
+      if (m > 1 && set->scheme == CrownScheme::paper)
+        e.fail("shells", "nested shells need scheme porous (the paper scheme labels one envelope)");
+      proto.shells = int(m);
     }
     if (e.has("trunk_radius")) {
       const double r = e.get<double>("trunk_radius");
@@ -82,7 +91,11 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       for (const char* k : {"count", "density", "positions", "height", "crown_base", "vertical_radius",
                             "horizontal_radius", "lai", "leaf_area", "favd"})
         if (e.has(k)) e.fail(k, "the trees' sizes and leaf area come from the plants with `from: plants`");
-      e.finish({"from", "scheme", "components", "facets", "trunk_radius", "trunk_sides", "lad"});
+      const bool keep_wood = e.get_or<bool>("wood", set->scheme == CrownScheme::porous);
+      if (keep_wood && set->scheme == CrownScheme::paper)
+        e.fail("wood", "the paper scheme's facets are leaves only: wood needs scheme porous");
+      const bool measure_gaps = e.get_or<bool>("measure_gaps", set->scheme == CrownScheme::porous);
+      e.finish({"from", "scheme", "components", "facets", "shells", "trunk_radius", "trunk_sides", "lad", "wood", "measure_gaps"});
       std::vector<PlantReport> trees;
       std::string leaf_component = "leaf";
       for (const SceneReport::Kind& k : report.kinds) {
@@ -95,15 +108,25 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       if (tree_patches != scene.patch_count())
         e.fail("from", "`from: plants` needs a scene of plants only (no random_leaves, mesh or understory)");
       ConversionReport conv;
-      const auto specs = simplify_trees(scene, trees, leaf_component, proto, &conv);
+      ConversionOptions copt;
+      copt.keep_wood = keep_wood;
+      std::unique_ptr<RayCaster> gaps;
+      if (measure_gaps) {
+        gaps = make_ray_caster(scene, {.periodic = false});
+        copt.measure_gaps = gaps.get();
+      }
+      const auto specs = simplify_trees(scene, trees, leaf_component, proto, copt, &conv);
+      gaps.reset();
       set->components.leaf = leaf_component;
       scene = Scene(scene.tile());
       for (const CrownSpec& s : specs) set->add(scene, s);
       report.kinds.clear();
       report.lines.push_back(fmt::format(
-          "simplified {} trees: {} patches -> {} ({:.1f} times fewer), leaf area {:.4f} -> {:.4f} m^2", trees.size(),
-          conv.realistic_patches, conv.simplified_patches, conv.reduction(), conv.realistic_leaf_area,
-          conv.simplified_leaf_area));
+          "simplified {} trees: {} patches -> {} ({:.1f} times fewer), leaf area {:.4f} -> {:.4f} m^2, wood in the "
+          "crowns {:.4f} m^2, clumping {:.3f} ({:.3f}-{:.3f}, {} rays)",
+          trees.size(), conv.realistic_patches, conv.simplified_patches, conv.reduction(), conv.realistic_leaf_area,
+          conv.simplified_leaf_area, conv.wood_area, conv.clumping_mean, conv.clumping_min, conv.clumping_max,
+          conv.gap_rays));
       continue;
     }
 
@@ -145,7 +168,7 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       shape.segments = proto.segments;
       proto.leaf_area = favd * Ellipsoid(shape).volume();
     }
-    e.finish({"scheme", "components", "facets", "trunk_radius", "trunk_sides", "lad", "count", "density", "positions",
+    e.finish({"scheme", "components", "facets", "shells", "trunk_radius", "trunk_sides", "lad", "count", "density", "positions",
               "placement", "min_spacing", "seed", "height", "crown_base", "vertical_radius", "horizontal_radius", "lai",
               "leaf_area", "favd"});
     for (const Vec3& p : at) {
@@ -158,12 +181,28 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
         "crowns ({}): {} trees, height {:g} m, crown base {:g} m, semi-axes {:g} m (horizontal) x {:g} m (vertical), "
         "{} facets each, leaf area {:.3f} m^2 each, FAVD {:.4f} m^2/m^3",
         crown_scheme_name(set->scheme), at.size(), proto.height, proto.crown_base, proto.horizontal_radius,
-        0.5 * (proto.height - proto.crown_base), proto.rings * proto.segments, proto.leaf_area, c ? c->favd : 0.0));
+        0.5 * (proto.height - proto.crown_base), proto.rings * proto.segments * proto.shells, proto.leaf_area, c ? c->favd : 0.0));
   }
   if (std::find(report.leaf_components.begin(), report.leaf_components.end(), set->components.leaf) ==
       report.leaf_components.end())
     report.leaf_components.push_back(set->components.leaf);
   report.crowns = set;
+}
+
+void add_crown_optics(Experiment& x) {
+  const auto& crowns = x.scene_report.crowns;
+  if (!crowns || !(crowns->wood_area() > 0)) return;
+  const CrownComponents& n = crowns->components;
+  if (x.optics.find(n.foliage)) return;  // given as a material of its own
+  const ComponentOptics* leaf = x.optics.find(n.leaf);
+  const ComponentOptics* bark = x.optics.find(n.bark);
+  for (const auto& [name, found] : {std::pair{n.leaf, leaf}, std::pair{n.bark, bark}})
+    if (!found)
+      throw InputError(fmt::format("materials: '{}' is missing: the crowns' {} is mixed from the materials '{}' and '{}'",
+                                   name, n.foliage, n.leaf, n.bark));
+  x.optics.add(crown_foliage_optics(*crowns, *leaf, *bark));
+  x.scene_report.lines.push_back(fmt::format("crown foliage: {} mixed from {} and {}, wood share {:.4f} of the interception",
+                                             n.foliage, n.leaf, n.bark, crowns->wood_share()));
 }
 
 void finish_crowns(Experiment& x) {

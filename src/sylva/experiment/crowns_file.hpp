@@ -19,6 +19,11 @@ struct Experiment;
 // rebuilt without them. Records the crowns in report.crowns.
 void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& report);
 
+// After the materials are read, before they are resolved: the optics of the crowns' mixed foliage (leaves
+// and wood, crowns/crown.hpp crown_foliage_optics) unless a material of that name is given. InputError
+// naming the missing material if leaf or bark has none.
+void add_crown_optics(Experiment& x);
+
 // After the whole experiment is read (the paper scheme needs the sun): labels the facets.
 void finish_crowns(Experiment& x);
 

@@ -145,6 +145,7 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& text, con
     x.optics.add(read_material(materials.map(key), key, x.bands, is_ground));
   }
   materials.finish({});
+  add_crown_optics(x);
   x.optics.resolve(x.scene);  // every component of the scene has optics
 
   if (top.has("sun")) {

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
+#include <cstdio>
 #include <sylva/core/error.hpp>
+#include <sylva/core/rng.hpp>
+#include <sylva/core/sampling.hpp>
 #include <sylva/crowns/crown.hpp>
 
 using namespace sylva;
@@ -85,7 +87,7 @@ TEST(Crown, ConversionKeepsTheEnvelopeAndTheLeafArea) {
   t.crown_base = 4;
   t.crown_diameter = 2;
   ConversionReport rep;
-  const auto specs = simplify_trees(scene, {t}, "leaf", CrownSpec{}, &rep);
+  const auto specs = simplify_trees(scene, {t}, "leaf", CrownSpec{}, {}, &rep);
   ASSERT_EQ(specs.size(), 1u);
   EXPECT_NEAR(specs[0].leaf_area, area, 1e-12);
   EXPECT_NEAR(rep.realistic_leaf_area, rep.simplified_leaf_area, 1e-12);
@@ -99,4 +101,125 @@ TEST(Crown, ConversionKeepsTheEnvelopeAndTheLeafArea) {
   CrownSet set;
   set.add(simple, specs[0]);
   EXPECT_NEAR(set.leaf_area(), area, 1e-12);
+}
+
+TEST(Crown, WoodAddsToTheExtinctionAndMixesTheOptics) {
+  Scene scene(Tile::centred(10, 10));
+  CrownSet set;
+  CrownSpec s;
+  s.leaf_area = 10;
+  s.wood_area = 2;
+  const Crown& c = set.add(scene, s);
+  const double v = c.envelope.volume();
+  for (const Vec3& d : {Vec3{0, 0, 1}, normalize(Vec3{1, 0.3, 0.5})})
+    EXPECT_NEAR(c.extinction(d), c.g(d) * 10 / v + 0.25 * 2 / v, 1e-12);  // Cauchy: a convex piece shows S / 4
+  EXPECT_NEAR(set.wood_share(), 2.0 / (2 * 10 + 2), 1e-12);
+  EXPECT_EQ(scene.component_name(scene.patch(c.first_facet).component), "crown_foliage");
+  const auto leaf = ComponentOptics::two_sided("leaf", BandValues({0.1, 0.5}), BandValues({0.05, 0.4}));
+  const auto bark = ComponentOptics::opaque("bark", BandValues({0.2, 0.6}));
+  const ComponentOptics m = crown_foliage_optics(set, leaf, bark);
+  const double f = 2.0 / 22;
+  EXPECT_EQ(m.component, "crown_foliage");
+  EXPECT_NEAR(m.front.reflectance[1], (1 - f) * 0.5 + f * 0.6, 1e-12);
+  EXPECT_NEAR(m.back.transmittance[0], (1 - f) * 0.05, 1e-12);
+  EXPECT_THROW(crown_foliage_optics(set, leaf, ComponentOptics::ground("bark", BandValues({0.2, 0.6}))), InputError);
+  CrownSet paper;
+  paper.scheme = CrownScheme::paper;
+  EXPECT_THROW(paper.add(scene, s), InputError);
+  s.wood_area = -1;
+  EXPECT_THROW(set.add(scene, s), InputError);
+}
+
+TEST(Crown, ShellsNestAndTheirCrossingsMultiplyToBeersLaw) {
+  // Along any line, the facets of M nested shells pass light with exp(-k chord) in all.
+  for (int m : {1, 2, 3, 5}) {
+    Scene scene(Tile::centred(10, 10));
+    CrownSet set;
+    CrownSpec s;
+    s.leaf_area = 25;
+    s.shells = m;
+    const Crown& c = set.add(scene, s);
+    ASSERT_EQ(c.inner.size(), std::size_t(m - 1));
+    EXPECT_EQ(c.end_facet - c.first_facet, PatchId(m * s.rings * s.segments));
+    Rng rng(5);
+    int lines = 0;
+    for (int k = 0; k < 300; ++k) {
+      const Vec3 d = sample_uniform_sphere(rng.uniform(), rng.uniform());
+      const Vec3 p =
+          c.envelope.shape().centre + Vec3{rng.uniform() - 0.5, rng.uniform() - 0.5, 2 * rng.uniform() - 1} * 1.5;
+      std::vector<double> t;
+      double t0 = 0, t1 = 0;
+      if (!c.envelope.crossing(p, d, t0, t1)) continue;
+      t.push_back(t0), t.push_back(t1);
+      for (const Ellipsoid& e : c.inner)
+        if (e.crossing(p, d, t0, t1)) t.push_back(t0), t.push_back(t1);
+      double pass = 1;
+      for (double ti : t) pass *= 1 - c.interception(p + d * ti, d);
+      EXPECT_NEAR(pass, c.gap(d, c.envelope.chord(p, d)), 1e-9) << "shells " << m;
+      ++lines;
+    }
+    EXPECT_GT(lines, 100);
+  }
+  Scene scene(Tile::centred(10, 10));
+  CrownSet set;
+  CrownSpec s;
+  s.shells = 17;
+  EXPECT_THROW(set.add(scene, s), InputError);
+  set.scheme = CrownScheme::paper;
+  s.shells = 2;
+  EXPECT_THROW(set.add(scene, s), InputError);
+}
+
+namespace {
+// A stand-in tree: disc leaves (radius 4 cm, random normals) in an ellipsoidal crown from 4 to 8 m, 1.5 m
+// wide, at random positions, or in tight clusters of `per_cluster` leaves (shoots).
+PlantReport disc_tree(Scene& scene, int per_cluster, double leaf_area) {
+  const ComponentId leaf = scene.add_component("leaf");
+  PlantReport t;
+  t.base = {0, 0, 0};
+  t.height = 8;
+  t.crown_base = 4;
+  t.crown_diameter = 3;
+  t.first_patch = PatchId(scene.patch_count());
+  Rng rng(17);
+  const double r = 0.04;
+  const int leaves = int(leaf_area / (3.141592653589793 * r * r));
+  const auto inside = [&] {
+    for (;;) {
+      const Vec3 u{2 * rng.uniform() - 1, 2 * rng.uniform() - 1, 2 * rng.uniform() - 1};
+      if (dot(u, u) <= 1) return Vec3{1.5 * u.x, 1.5 * u.y, 6 + 2 * u.z};
+    }
+  };
+  Vec3 centre;
+  for (int i = 0; i < leaves; ++i) {
+    if (i % per_cluster == 0) centre = inside();
+    const Vec3 at = per_cluster == 1 ? centre : centre + sample_uniform_sphere(rng.uniform(), rng.uniform()) * 0.08;
+    scene.add_disc(at, sample_uniform_sphere(rng.uniform(), rng.uniform()), r, leaf);
+  }
+  t.end_patch = PatchId(scene.patch_count());
+  return t;
+}
+}  // namespace
+
+TEST(Crown, ConversionMeasuresTheClumpingOfTheRealTree) {
+  // Leaves at random in the crown follow Beer's law: the clumping index comes out near 1. The same
+  // leaves in shoots of 40 let much more light through: well below 1.
+  double random_clumping = 0, shoot_clumping = 0;
+  for (int per : {1, 40}) {
+    Scene scene(Tile::centred(10, 10));
+    const PlantReport t = disc_tree(scene, per, 12.0);
+    const auto caster = make_ray_caster(scene, {.periodic = false});
+    ConversionOptions o;
+    o.measure_gaps = caster.get();
+    ConversionReport rep;
+    const auto specs = simplify_trees(scene, {t}, "leaf", CrownSpec{}, o, &rep);
+    ASSERT_EQ(specs.size(), 1u);
+    EXPECT_GT(rep.gap_rays, 30000u);
+    (per == 1 ? random_clumping : shoot_clumping) = specs[0].clumping;
+    EXPECT_EQ(rep.clumping_mean, specs[0].clumping);
+  }
+  std::printf("clumping: random leaves %.3f, shoots of 40 %.3f\n", random_clumping, shoot_clumping);
+  // The polyhedral envelope (8 x 16 facets) is a little smaller than the sphere the leaves fill.
+  EXPECT_NEAR(random_clumping, 1.0, 0.1);
+  EXPECT_LT(shoot_clumping, 0.75);
 }

@@ -20,10 +20,12 @@ materials:
   leaf: {reflectance: [0.122, 0.5143], transmittance: [0.081, 0.4324]}
   bark: {reflectance: [0.2, 0.5434]}
   soil: {reflectance: [0.10775, 0.22015]}
-)" + extra_materials + R"(scene:
+)" + extra_materials +
+         R"(scene:
   tile: [27, 27]
   crowns:
-)" + crowns + R"(  ground: {facet: 0.5}
+)" + crowns +
+         R"(  ground: {facet: 0.5}
 )";
 }
 
@@ -53,7 +55,7 @@ TEST(CrownsFile, BuildsTheStand) {
   EXPECT_EQ(set.size(), 30u);
   EXPECT_EQ(set.scheme, CrownScheme::porous);
   EXPECT_NEAR(set.leaf_area() / 729.0, 3.1, 1e-9);
-  EXPECT_EQ(x.scene.patch_count(), 30u * 134u + 54u * 54u);
+  EXPECT_EQ(x.scene.patch_count(), 30u * (2 * 128u + 6u) + 54u * 54u);  // two shells of 8 x 16 facets, a trunk
   EXPECT_NEAR(set.crowns()[0].envelope.shape().vertical, 2.25, 1e-12);
 }
 
@@ -62,7 +64,8 @@ TEST(CrownsFile, VerticalRadiusAndFavdInstead) {
       height: 9.2
       vertical_radius: 2.25
       favd: 0.5
-)"), "simple.yaml");
+)"),
+                                        "simple.yaml");
   const Crown& c = x.scene_report.crowns->crowns()[0];
   EXPECT_NEAR(c.favd, 0.5, 1e-12);
   EXPECT_NEAR(c.envelope.shape().centre.z, 6.95, 1e-12);
@@ -115,4 +118,79 @@ TEST(CrownsFile, BadValuesNameFileLineKeyAndValue) {
 TEST(CrownsFile, FromPlantsNeedsPlants) {
   const std::string e = error_of(file("    - from: plants\n"));
   EXPECT_NE(e.find("there are no plants to simplify"), std::string::npos) << e;
+}
+
+TEST(CrownsFile, ShellsAreWholeAndForThePorousScheme) {
+  const Experiment two = parse_experiment(file(good), "simple.yaml");
+  EXPECT_EQ(two.scene_report.crowns->crowns()[0].inner.size(), 1u);  // porous: two shells by default
+  const Experiment one = parse_experiment(file(good + "      shells: 1\n"), "simple.yaml");
+  EXPECT_EQ(one.scene.patch_count(), 30u * 134u + 54u * 54u);
+  std::string e = error_of(file(good + "      shells: 2.5\n"));
+  EXPECT_NE(e.find("simple.yaml:18:"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.crowns[0].shells: 2.5 is not a whole number"), std::string::npos) << e;
+  e = error_of(file(good + "      shells: 40\n"));
+  EXPECT_NE(e.find("shells"), std::string::npos) << e;
+  EXPECT_NE(e.find("40"), std::string::npos) << e;
+  e = error_of(file(good + "      scheme: paper\n      shells: 2\n"));
+  EXPECT_NE(e.find("scene.crowns[0].shells: nested shells need scheme porous"), std::string::npos) << e;
+}
+
+namespace {
+std::string aspen_plot(const std::string& crown_keys, const std::string& materials) {
+  return R"(bands:
+  - {name: visible, nm: 550}
+  - {name: nir, nm: 860}
+materials:
+)" + materials +
+         R"(scene:
+  tile: [4, 4]
+  plants:
+    - {model: aspen, count: 1, seed: 2, lai: 0.4}
+  crowns:
+    - from: plants
+)" + crown_keys +
+         R"(  ground: {facet: 0.5}
+)";
+}
+const std::string all_materials = R"(  leaf: {reflectance: [0.122, 0.5143], transmittance: [0.081, 0.4324]}
+  bark: {reflectance: [0.2, 0.5434]}
+  soil: {reflectance: [0.10775, 0.22015]}
+)";
+}  // namespace
+
+TEST(CrownsFile, FromPlantsKeepsTheWoodAndMeasuresTheClumping) {
+  const Experiment x = parse_experiment(aspen_plot("", all_materials), "plot.yaml");
+  const CrownSet& set = *x.scene_report.crowns;
+  ASSERT_EQ(set.size(), 1u);
+  const Crown& c = set.crowns()[0];
+  EXPECT_GT(c.wood_area, 0.05);
+  EXPECT_GT(c.clumping, 0.2);
+  EXPECT_LT(c.clumping, 1.0);  // an aspen's leaves are clumped on its shoots
+  const ComponentOptics* mix = x.optics.find("crown_foliage");
+  ASSERT_TRUE(mix);
+  const double f = set.wood_share();
+  EXPECT_NEAR(mix->front.reflectance[1], (1 - f) * 0.5143 + f * 0.5434, 1e-12);
+  bool reported = false;
+  for (const std::string& line : x.scene_report.lines)
+    reported = reported || line.find("clumping") != std::string::npos;
+  EXPECT_TRUE(reported);
+
+  // Leaves only, Beer's law as for random leaves: the study's conversion.
+  const Experiment plain =
+      parse_experiment(aspen_plot("      wood: false\n      measure_gaps: false\n", all_materials), "plot.yaml");
+  EXPECT_EQ(plain.scene_report.crowns->crowns()[0].wood_area, 0.0);
+  EXPECT_EQ(plain.scene_report.crowns->crowns()[0].clumping, 1.0);
+  EXPECT_FALSE(plain.optics.find("crown_foliage"));
+
+  // The mixture needs the bark's optics, and says so.
+  const std::string e =
+      error_of(aspen_plot("", R"(  leaf: {reflectance: [0.122, 0.5143], transmittance: [0.081, 0.4324]}
+  soil: {reflectance: [0.10775, 0.22015]}
+)"));
+  EXPECT_NE(
+      e.find("materials: 'bark' is missing: the crowns' crown_foliage is mixed from the materials 'leaf' and 'bark'"),
+      std::string::npos)
+      << e;
+  const std::string p = error_of(aspen_plot("      scheme: paper\n      wood: true\n", all_materials));
+  EXPECT_NE(p.find("scene.crowns[0].wood: the paper scheme's facets are leaves only"), std::string::npos) << p;
 }

@@ -7,12 +7,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sylva/core/angles.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/crowns/crown.hpp>
 #include <sylva/crowns/porous_caster.hpp>
+#include <sylva/experiment/crowns_file.hpp>
+#include <sylva/experiment/experiment.hpp>
 #include <sylva/photon/compare.hpp>
 #include <sylva/photon/tracer.hpp>
 #include <sylva/radiosity/solver.hpp>
@@ -327,4 +330,39 @@ TEST(PorousCrown, EnergyClosesAndTheSunIsCountedOnce) {
                     r.energy.incident[b] / r.energy.nominal_incident[b], r.energy.albedo(b));
       }
     }
+}
+
+TEST(PorousCrown, ConvertedAspensMatchTheRealisticPlotInTheNir) {
+  // The study's 4 m aspen plot, realistic (examples/paper-aspen-soil.yaml) and converted into porous crowns
+  // (examples/paper-simplified-aspen.yaml): BRF RMSE over the 27 views of the principal plane, relative to
+  // the realistic mean, within 10% in the NIR (docs/paper-simplified.md: 7%; the missing hotspot is half of
+  // it). The runs' BRF standard errors in the NIR are 0.3% (realistic) and 0.8% (simplified) of the BRF on
+  // average, 1.1% at most: the RMSE is not noise.
+  std::vector<std::vector<BrfView>> runs;
+  for (const char* file : {"paper-aspen-soil.yaml", "paper-simplified-aspen.yaml"}) {
+    const Experiment x = load_experiment(std::filesystem::path(SYLVA_SOURCE_DIR) / "examples" / file);
+    const auto caster = make_experiment_caster(x.scene, x.scene_report, x.seed);
+    RadiositySolver solver(x.scene, *caster, x.radiosity);
+    const RadiositySolution r = solver.solve(x.optics, x.light);
+    ASSERT_TRUE(r.converged) << file;
+    runs.push_back(compute_brf(x.scene, *caster, x.optics, r, x.light, x.views, x.sensor));
+  }
+  const auto& real = runs[0];
+  const auto& simple = runs[1];
+  ASSERT_EQ(real.size(), 27u);
+  ASSERT_EQ(simple.size(), real.size());
+  for (std::size_t b = 0; b < real[0].bands.size(); ++b) {
+    double sq = 0, mean = 0;
+    for (std::size_t v = 0; v < real.size(); ++v) {
+      const double d = simple[v].bands[b].brf - real[v].bands[b].brf;
+      sq += d * d;
+      mean += real[v].bands[b].brf / real.size();
+    }
+    const double rmse = std::sqrt(sq / real.size()) / mean;
+    std::printf("band %zu: RMSE %.1f%% of the realistic mean %.4f\n", b, 100 * rmse, mean);
+    if (b == 3)
+      EXPECT_LT(rmse, 0.10);  // NIR
+    else
+      EXPECT_LT(rmse, 0.25);  // visible (13-17%)
+  }
 }

@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
   Progress::set_default_mode(ProgressMode::Quiet);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line at a time, into a file too
   const double largest = argc > 1 ? std::atof(argv[1]) : 1e6;
   const fs::path dir = fs::temp_directory_path() / "sylva_scaling_bench";
   fs::create_directories(dir);
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &ru);
     std::printf("%10.0f %10zu %10.1f %12.2f %12.2f   (peak %0.f MB, %d orders)\n", leaves, x.scene.patch_count(), side, t,
                 1e6 * t / double(x.scene.patch_count()), ru.ru_maxrss / 1024.0, r.iterations);
+    const FormFactors& ff = *solver.form_factors();
+    std::printf("%10s form factors %.2f s (casting %.2f, inversion %.2f), sunlit %.2f s, iteration %.2f s\n", "",
+                r.seconds_form_factors, ff.seconds_casting(), ff.seconds_inversion(), r.seconds_sun, r.seconds_iteration);
     logn.push_back(std::log(double(x.scene.patch_count())));
     logt.push_back(std::log(t));
   }

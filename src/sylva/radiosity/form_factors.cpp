@@ -1,6 +1,7 @@
 #include <sylva/radiosity/form_factors.hpp>
 
 #include <algorithm>
+#include <chrono>
 
 #include <fmt/format.h>
 
@@ -13,7 +14,39 @@ namespace {
 constexpr std::uint32_t to_sky = 0xFFFFFFFFu;
 constexpr std::uint32_t to_nothing = 0xFFFFFFFEu;
 constexpr std::uint32_t to_itself = 0xFFFFFFFDu;  // returned to the side it left (porous facets)
+
+// 21 bits of x spread to every third bit.
+std::uint64_t spread3(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
 }  // namespace
+
+std::vector<PatchId> spatial_patch_order(const Scene& scene) {
+  const std::size_t n = scene.patch_count();
+  const Bounds b = scene.bounds();
+  const Vec3 size{std::max(b.hi.x - b.lo.x, 1e-9), std::max(b.hi.y - b.lo.y, 1e-9), std::max(b.hi.z - b.lo.z, 1e-9)};
+  std::vector<std::pair<std::uint64_t, PatchId>> keys(n);
+  parallel_for_chunks(n, 65536, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3& c = scene.patch(PatchId(i)).centroid;
+      const auto q = [](double v) { return std::uint64_t((v > 0 ? (v < 1 ? v : 1.0) : 0.0) * 2097151.0); };
+      keys[i] = {spread3(q((c.x - b.lo.x) / size.x)) | spread3(q((c.y - b.lo.y) / size.y)) << 1 |
+                     spread3(q((c.z - b.lo.z) / size.z)) << 2,
+                 PatchId(i)};
+    }
+  });
+  std::sort(keys.begin(), keys.end());
+  std::vector<PatchId> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = keys[i].second;
+  return order;
+}
 
 FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, const FormFactorOptions& options,
                                std::span<const std::uint8_t> emits, Progress* progress) {
@@ -36,12 +69,16 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
   ff.m_returned.assign(sides, 0);
   std::vector<std::uint32_t> targets(sides * std::size_t(k));
 
-  // Casting: one random stream per side, so results do not depend on the chunking or the threads.
+  const auto t0 = std::chrono::steady_clock::now();
+  // Casting: one random stream per side, so results do not depend on the chunking or the threads; the
+  // sides in the patches' spatial order.
+  const std::vector<PatchId> order = spatial_patch_order(scene);
   parallel_for_chunks(sides, 64, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(std::size_t(nx) * ny), dirs(std::size_t(nx) * ny);
     std::vector<std::uint32_t> perm(pts.size());
     std::vector<SurfacePoint> points(pts.size());
-    for (std::size_t s = begin; s < end; ++s) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t s = 2 * std::size_t(order[i / 2]) + (i & 1u);
       std::uint32_t* out = targets.data() + s * std::size_t(k);
       if (!emits[s]) continue;
       const auto patch = PatchId(s / 2);
@@ -102,26 +139,45 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
     if (progress) progress->add(std::uint64_t(end - begin) * k);
   });
 
-  // Invert into per-receiver lists (a counting sort; sources stay in increasing order).
+  const auto t1 = std::chrono::steady_clock::now();
+  ff.m_seconds_casting = std::chrono::duration<double>(t1 - t0).count();
+  // Invert into per-receiver lists (a counting sort; sources stay in increasing order). The receivers are
+  // split into ranges, one task each: every task reads all the targets (a stream) and counts and places
+  // only its own receivers' rays (the random writes), so the result does not depend on the threads.
+  for (std::size_t s = 0; s < sides; ++s) ff.m_total_rays += ff.m_rays[s];
   ff.m_offsets.assign(sides + 1, 0);
-  for (std::size_t s = 0; s < sides; ++s) {
-    if (!ff.m_rays[s]) continue;
-    for (int r = 0; r < k; ++r) {
-      const std::uint32_t t = targets[s * k + r];
-      if (t < to_itself) ++ff.m_offsets[t + 1];
+  const std::size_t parts = std::min<std::size_t>(sides, std::size_t(std::max(1, thread_count())));
+  const auto range = [&](std::size_t part) {
+    return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(sides * part / parts), std::uint32_t(sides * (part + 1) / parts));
+  };
+  parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t part = begin; part < end; ++part) {
+      const auto [lo, hi] = range(part);
+      for (std::size_t s = 0; s < sides; ++s) {
+        if (!ff.m_rays[s]) continue;
+        for (int r = 0; r < k; ++r) {
+          const std::uint32_t t = targets[s * k + r];
+          if (t >= lo && t < hi) ++ff.m_offsets[t + 1];
+        }
+      }
     }
-    ff.m_total_rays += ff.m_rays[s];
-  }
+  });
   for (std::size_t s = 0; s < sides; ++s) ff.m_offsets[s + 1] += ff.m_offsets[s];
   ff.m_sources.resize(ff.m_offsets[sides]);
   std::vector<std::uint64_t> fill(ff.m_offsets.begin(), ff.m_offsets.end() - 1);
-  for (std::size_t s = 0; s < sides; ++s) {
-    if (!ff.m_rays[s]) continue;
-    for (int r = 0; r < k; ++r) {
-      const std::uint32_t t = targets[s * k + r];
-      if (t < to_itself) ff.m_sources[fill[t]++] = std::uint32_t(s);
+  parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t part = begin; part < end; ++part) {
+      const auto [lo, hi] = range(part);
+      for (std::size_t s = 0; s < sides; ++s) {
+        if (!ff.m_rays[s]) continue;
+        for (int r = 0; r < k; ++r) {
+          const std::uint32_t t = targets[s * k + r];
+          if (t >= lo && t < hi) ff.m_sources[fill[t]++] = std::uint32_t(s);
+        }
+      }
     }
-  }
+  });
+  ff.m_seconds_inversion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return ff;
 }
 

@@ -24,6 +24,11 @@
 
 namespace sylva {
 
+// The patches in Morton (Z-curve) order of their centroids within the scene's bounds: work done patch
+// after patch in this order casts rays that start near each other and meet the same parts of the
+// acceleration structure, which stay in cache. Only the sequence of the work changes, not its results.
+std::vector<PatchId> spatial_patch_order(const Scene& scene);
+
 inline std::uint32_t side_index(PatchId patch, Side side) { return 2 * patch + (side == Side::back ? 1 : 0); }
 
 struct FormFactorOptions {
@@ -56,6 +61,9 @@ class FormFactors {
   double factor(std::uint32_t from, std::uint32_t to) const;
 
   std::uint64_t total_rays() const { return m_total_rays; }
+  // Wall seconds of the build's two stages: casting the rays, inverting them into per-receiver lists.
+  double seconds_casting() const { return m_seconds_casting; }
+  double seconds_inversion() const { return m_seconds_inversion; }
   std::size_t memory_bytes() const;
   int rays_per_side() const { return m_k; }
 
@@ -65,6 +73,7 @@ class FormFactors {
   std::vector<std::uint32_t> m_sources;
   std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;
   std::uint64_t m_total_rays = 0;
+  double m_seconds_casting = 0, m_seconds_inversion = 0;
 };
 
 }  // namespace sylva

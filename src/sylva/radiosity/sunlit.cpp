@@ -5,6 +5,7 @@
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/sampling.hpp>
+#include <sylva/radiosity/form_factors.hpp>
 
 namespace sylva {
 
@@ -21,10 +22,12 @@ DirectSun compute_direct_sun(const Scene& scene, const RayCaster& caster, const 
   const int nx = grid.first, ny = grid.second;
   const int m = nx * ny;
   d.rays = std::uint64_t(n) * m;
+  const std::vector<PatchId> order = spatial_patch_order(scene);  // patches near each other in turn
   parallel_for_chunks(n, 128, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(m);
     std::vector<SurfacePoint> points(m);
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t i = order[k];
       // A stream of its own, apart from the form factors' streams of the same seed.
       Rng rng = Rng::for_task(seed ^ 0x73756e6c6974ULL, i);
       stratified_2d(rng, nx, ny, pts);

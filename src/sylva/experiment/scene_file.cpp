@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/parallel.hpp>
+
 #include <sylva/core/rng.hpp>
 #include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/experiment.hpp>
@@ -110,8 +112,27 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
     return n;
   };
   const std::uint32_t first = next_plant();
-  for (std::size_t i = 0; i < at.size(); ++i)
-    kind.plants.push_back(model->grow(scene, at[i], first + std::uint32_t(i), mix64(seed + i)));
+  // Plants grow in parallel, each into a scene of its own, appended in order: the scene is the same as
+  // grown one after the other, whatever the threads (a plant's patches depend only on its seed).
+  const std::size_t batch = 4 * std::size_t(std::max(1, thread_count()));
+  for (std::size_t b0 = 0; b0 < at.size(); b0 += batch) {
+    const std::size_t b1 = std::min(at.size(), b0 + batch);
+    std::vector<Scene> parts(b1 - b0, Scene(tile));
+    std::vector<PlantReport> grown(b1 - b0);
+    parallel_for(
+        b1 - b0,
+        [&](std::size_t i) {
+          grown[i] = model->grow(parts[i], at[b0 + i], first + std::uint32_t(b0 + i), mix64(seed + b0 + i));
+        },
+        1);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const auto offset = PatchId(scene.patch_count());
+      scene.append(parts[i]);
+      grown[i].first_patch += offset;
+      grown[i].end_patch += offset;
+      kind.plants.push_back(grown[i]);
+    }
+  }
   // Structure control: the kind's leaves as one population.
   const auto leaf_id = scene.find_component(spec.leaf_component);
   std::vector<PatchId> leaves;

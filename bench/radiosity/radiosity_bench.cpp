@@ -4,16 +4,23 @@
 // side after side, 64 per side) in two ways: alone in space (rays stop at the scene's edge) and through
 // the periodic tile (the tile's triangles plus copies of those crossing its walls, each ray cast one
 // tile at a time, as any periodic Embree code must). The same rays go through our caster as well.
+// Scenes of more than 300,000 patches (a forest stand: pass its experiment file) skip the full solve and
+// the open-scene loops; their form factors take 8 rays per side unless `--rays-per-side K` says otherwise.
+// The form factors are also built with two threads (wall time, and whether the hit lists are identical).
 // Results: docs/performance.md.
+// Usage: radiosity_bench [EXPERIMENT.yaml] [--rays-per-side K]
 
 #include <embree3/rtcore.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/sampling.hpp>
@@ -112,30 +119,62 @@ bool trace_periodic(RTCScene sc, const Tile& t, double zlo, double zhi, Vec3 o, 
 int main(int argc, char** argv) {
   Progress::set_default_mode(ProgressMode::Quiet);
   set_thread_count(1);
-  const std::filesystem::path file = argc > 1 ? argv[1] : std::filesystem::path(SYLVA_SOURCE_DIR) / "examples/paper-aspen-grass.yaml";
+  std::filesystem::path file = std::filesystem::path(SYLVA_SOURCE_DIR) / "examples/paper-aspen-grass.yaml";
+  int rays_per_side = 0;  // 0: the experiment's
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rays-per-side" && i + 1 < argc) rays_per_side = std::atoi(argv[++i]);
+    else file = a;
+  }
   auto t0 = Clock::now();
   Experiment x = load_experiment(file);
   const double t_scene = seconds_since(t0);
   const Scene& s = x.scene;
+  // A large scene (a forest stand): no full solve in one thread; form factors with fewer rays per side.
+  const bool large = s.patch_count() > 300'000;
+  if (rays_per_side == 0) rays_per_side = large ? 8 : x.radiosity.form_factors.rays_per_side;
+  t0 = Clock::now();
   const auto rc = make_ray_caster(s);
-  RadiositySolver solver(s, *rc, x.radiosity);
-  const RadiositySolution r = solver.solve(x.optics, x.light);
-  // The form factors again, alone, timed in CPU seconds.
+  const double t_build = seconds_since(t0);
+  RadiositySolution r;
+  if (!large) {
+    RadiositySolver solver(s, *rc, x.radiosity);
+    r = solver.solve(x.optics, x.light);
+  }
+  // The form factors again, alone, timed in CPU seconds (one thread), then in wall seconds with two.
   const std::vector<std::uint8_t> emits(2 * s.patch_count(), 1);
+  FormFactorOptions fo = x.radiosity.form_factors;
+  fo.rays_per_side = rays_per_side;
   double c0 = cpu_seconds();
-  const FormFactors ff = FormFactors::build(s, *rc, x.radiosity.form_factors, emits);
+  t0 = Clock::now();
+  const FormFactors ff = FormFactors::build(s, *rc, fo, emits);
   const double ff_rate = double(ff.total_rays()) / (cpu_seconds() - c0);
+  const double wall1 = seconds_since(t0);
+  set_thread_count(2);
+  t0 = Clock::now();
+  const FormFactors ff2 = FormFactors::build(s, *rc, fo, emits);
+  const double wall2 = seconds_since(t0);
+  set_thread_count(1);
+  bool same = ff.total_rays() == ff2.total_rays();
+  for (std::uint32_t side = 0; same && side < ff.side_count(); ++side) {
+    const auto a = ff.incoming(side), b = ff2.incoming(side);
+    same = ff.sky_hits(side) == ff2.sky_hits(side) && a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+  }
 
-  // Rays of the solver's kind: 64 per side, stratified points and cosine directions, sides in order.
+  // Rays of the solver's kind: 64 per side, stratified points and cosine directions, over up to 40,000
+  // sides spread evenly through the scene's patch order.
   constexpr int per_side = 64;
-  const std::size_t sides = std::min<std::size_t>(2 * s.patch_count(), 40'000);
+  const std::size_t all_sides = 2 * s.patch_count();
+  const std::size_t sides = std::min<std::size_t>(all_sides, 40'000);
+  const std::size_t stride = all_sides / sides;
   std::vector<BareRay> bare;
   std::vector<Ray> ours;
   bare.reserve(sides * per_side);
   ours.reserve(sides * per_side);
   std::vector<Point2> pts(per_side), dirs(per_side);
   std::vector<SurfacePoint> points(per_side);
-  for (std::size_t side = 0; side < sides; ++side) {
+  for (std::size_t i = 0; i < sides; ++i) {
+    const std::size_t side = i * stride;
     Rng rng = Rng::for_task(7, side);
     stratified_2d(rng, 8, 8, pts);
     stratified_2d(rng, 8, 8, dirs);
@@ -153,7 +192,7 @@ int main(int argc, char** argv) {
   const double eps = 1e-5 * std::max({bb.hi.x - bb.lo.x, bb.hi.y - bb.lo.y, bb.hi.z - bb.lo.z, 1.0});
   std::size_t hits_alone = 0, hits_periodic = 0;
   double bare_alone = 0, bare_periodic = 0;
-  {
+  if (!large) {
     BareScene b;
     build(b, s, false);
     RTCIntersectContext ctx;
@@ -182,21 +221,28 @@ int main(int argc, char** argv) {
     return n / (cpu_seconds() - t);
   };
   std::size_t ours_alone_hits = 0, ours_periodic_hits = 0;
-  const double ours_alone = rate_of(*make_ray_caster(s, {.periodic = false}), ours_alone_hits);
+  const double ours_alone = large ? 0.0 : rate_of(*make_ray_caster(s, {.periodic = false}), ours_alone_hits);
   const double ours_periodic = rate_of(*rc, ours_periodic_hits);
 
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("scene %s: %zu patches, %zu triangles (built in %.2f s)\n", file.filename().c_str(), s.patch_count(), s.triangles().size(), t_scene);
-  std::printf("form factors: %.3g rays in %.2f s, sunlit %.2f s, iteration %.2f s (%d orders), hit lists %.1f MB\n",
-              double(r.form_factor_rays), r.seconds_form_factors, r.seconds_sun, r.seconds_iteration, r.iterations, r.form_factor_bytes / 1e6);
-  std::printf("%zu rays of the solver's kind, one thread (rays per CPU second):\n", n);
-  std::printf("  alone in space:    bare Embree %.3g (%.0f%% hit), our caster %.3g: ratio %.2f\n", bare_alone, 100.0 * hits_alone / n,
-              ours_alone, ours_alone / bare_alone);
+  std::printf("scene %s: %zu patches, %zu triangles (built in %.2f s, ray caster %.2f s)\n", file.filename().c_str(),
+              s.patch_count(), s.triangles().size(), t_scene, t_build);
+  if (!large)
+    std::printf("form factors: %.3g rays in %.2f s, sunlit %.2f s, iteration %.2f s (%d orders), hit lists %.1f MB\n",
+                double(r.form_factor_rays), r.seconds_form_factors, r.seconds_sun, r.seconds_iteration, r.iterations,
+                r.form_factor_bytes / 1e6);
+  std::printf("%zu rays of the solver's kind from %zu sides (every %zu-th), one thread (rays per CPU second):\n", n, sides, stride);
+  if (!large)
+    std::printf("  alone in space:    bare Embree %.3g (%.0f%% hit), our caster %.3g: ratio %.2f\n", bare_alone,
+                100.0 * hits_alone / n, ours_alone, ours_alone / bare_alone);
   std::printf("  periodic tile:     bare Embree %.3g (%.0f%% hit), our caster %.3g (%.0f%% hit): ratio %.2f\n", bare_periodic,
               100.0 * hits_periodic / n, ours_periodic, 100.0 * ours_periodic_hits / n, ours_periodic / bare_periodic);
-  std::printf("  form factors (all %.3g rays, with sampling and hit lists) %.3g: ratio %.2f to bare periodic, %.2f to bare alone in space\n", double(ff.total_rays()), ff_rate,
-              ff_rate / bare_periodic, ff_rate / bare_alone);
+  std::printf("  form factors (all %.3g rays, %d per side, with sampling and hit lists) %.3g: ratio %.2f to bare periodic",
+              double(ff.total_rays()), rays_per_side, ff_rate, ff_rate / bare_periodic);
+  if (!large) std::printf(", %.2f to bare alone in space", ff_rate / bare_alone);
+  std::printf("\nform factors, wall: %.2f s with 1 thread, %.2f s with 2: %.2fx; hit lists %s\n", wall1, wall2,
+              wall1 / wall2, same ? "identical" : "DIFFERENT");
   std::printf("peak memory %.0f MB\n", ru.ru_maxrss / 1024.0);
   return 0;
 }

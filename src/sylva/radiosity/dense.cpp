@@ -15,6 +15,7 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/resources.hpp>
+#include <sylva/radiosity/patch_terms.hpp>
 
 namespace sylva {
 namespace {
@@ -25,29 +26,6 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 std::uint64_t saturate(double bytes) {
   return bytes >= double(std::numeric_limits<std::uint64_t>::max()) ? std::numeric_limits<std::uint64_t>::max()
                                                                     : std::uint64_t(bytes);
-}
-
-// Per-patch optical coefficients, [patch][band]: front/back reflectance and transmittance of light arriving
-// on that side. (The hit-list solver builds the same table in solver.cpp, where it is not public.)
-struct PatchSideOptics {
-  std::vector<double> rf, tf, rb, tb;
-};
-
-PatchSideOptics patch_side_optics(const Scene& scene, const std::vector<const ComponentOptics*>& optics,
-                                  std::size_t nb) {
-  const std::size_t n = scene.patch_count();
-  PatchSideOptics o;
-  for (auto* v : {&o.rf, &o.tf, &o.rb, &o.tb}) v->resize(n * nb);
-  for (std::size_t i = 0; i < n; ++i) {
-    const ComponentOptics& c = *optics[scene.patch(PatchId(i)).component];
-    for (std::size_t k = 0; k < nb; ++k) {
-      o.rf[i * nb + k] = c.front.reflectance[k];
-      o.tf[i * nb + k] = c.front.transmittance[k];
-      o.rb[i * nb + k] = c.back.reflectance[k];
-      o.tb[i * nb + k] = c.back.transmittance[k];
-    }
-  }
-  return o;
 }
 
 // Two rows against one vector, s0 = g0 . x and s1 = g1 . x, reading x once for both (a patch's two sides):
@@ -195,7 +173,7 @@ RadiositySolution DenseRadiositySolver::solve(const OpticalTable& table, const I
     m_sun = sun;
     m_seconds_sun = seconds_since(t0);
   }
-  const PatchSideOptics so = patch_side_optics(m_scene, optics, nb);
+  const radiosity_detail::PatchOptics so = radiosity_detail::patch_optics(m_scene, optics, nb);
 
   RadiositySolution sol;
   sol.bands = bands;
@@ -212,16 +190,9 @@ RadiositySolution DenseRadiositySolver::solve(const OpticalTable& table, const I
   for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
 
   // Sources, as the hit-list solver takes them: the direct sun on each side and the sky it sees.
-  sol.direct_irradiance.assign(sides * nb, 0.0);
-  std::vector<double> h0(sides * nb, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < nb; ++k) {
-      const double es = light.sun_normal_irradiance(k), sky = light.sky_irradiance(k);
-      sol.direct_irradiance[(2 * i) * nb + k] = es * m_direct.cos_front[i];
-      sol.direct_irradiance[(2 * i + 1) * nb + k] = es * m_direct.cos_back[i];
-      h0[(2 * i) * nb + k] = sol.direct_irradiance[(2 * i) * nb + k] + sky * m_sky_share[2 * i];
-      h0[(2 * i + 1) * nb + k] = sol.direct_irradiance[(2 * i + 1) * nb + k] + sky * m_sky_share[2 * i + 1];
-    }
+  std::vector<double> h0;
+  radiosity_detail::source_irradiance(n, nb, m_direct, light, [&](std::size_t s) { return m_sky_share[s]; },
+                                      sol.direct_irradiance, h0);
   EnergyBudget& e = sol.energy;
   e.components.assign(m_scene.components().begin(), m_scene.components().end());
   e.nominal_incident.resize(nb);
@@ -230,15 +201,7 @@ RadiositySolution DenseRadiositySolver::solve(const OpticalTable& table, const I
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < nb; ++k) e.incident[k] += area[i] * (h0[(2 * i) * nb + k] + h0[(2 * i + 1) * nb + k]);
 
-  // B of patch i from its two sides' H (both [side][band]).
-  auto scatter_patch = [&](std::size_t i, const double* h, double* b) {
-    for (std::size_t k = 0; k < nb; ++k) {
-      const std::size_t p = i * nb + k;
-      const double hf = h[(2 * i) * nb + k], hb = h[(2 * i + 1) * nb + k];
-      b[(2 * i) * nb + k] = so.rf[p] * hf + so.tb[p] * hb;
-      b[(2 * i + 1) * nb + k] = so.rb[p] * hb + so.tf[p] * hf;
-    }
-  };
+  auto scatter_patch = [&](std::size_t i, const double* h, double* b) { radiosity_detail::scatter_patch(so, nb, i, h, b); };
   sol.exitance_direct1.assign(sides * nb, 0.0);
   for (std::size_t i = 0; i < n; ++i) scatter_patch(i, sol.direct_irradiance.data(), sol.exitance_direct1.data());
 

@@ -150,33 +150,26 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
   const auto range = [&](std::size_t part) {
     return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(sides * part / parts), std::uint32_t(sides * (part + 1) / parts));
   };
-  parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t part = begin; part < end; ++part) {
-      const auto [lo, hi] = range(part);
-      for (std::size_t s = 0; s < sides; ++s) {
-        if (!ff.m_rays[s]) continue;
-        for (int r = 0; r < k; ++r) {
-          const std::uint32_t t = targets[s * k + r];
-          if (t >= lo && t < hi) ++ff.m_offsets[t + 1];
+  // op(t, s) for every ray of side s that reached side t, each task over its range of receivers.
+  const auto for_each_ray = [&](const auto& op) {
+    parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t part = begin; part < end; ++part) {
+        const auto [lo, hi] = range(part);
+        for (std::size_t s = 0; s < sides; ++s) {
+          if (!ff.m_rays[s]) continue;
+          for (int r = 0; r < k; ++r) {
+            const std::uint32_t t = targets[s * k + r];
+            if (t >= lo && t < hi) op(t, s);
+          }
         }
       }
-    }
-  });
+    });
+  };
+  for_each_ray([&](std::uint32_t t, std::size_t) { ++ff.m_offsets[t + 1]; });
   for (std::size_t s = 0; s < sides; ++s) ff.m_offsets[s + 1] += ff.m_offsets[s];
   ff.m_sources.resize(ff.m_offsets[sides]);
   std::vector<std::uint64_t> fill(ff.m_offsets.begin(), ff.m_offsets.end() - 1);
-  parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t part = begin; part < end; ++part) {
-      const auto [lo, hi] = range(part);
-      for (std::size_t s = 0; s < sides; ++s) {
-        if (!ff.m_rays[s]) continue;
-        for (int r = 0; r < k; ++r) {
-          const std::uint32_t t = targets[s * k + r];
-          if (t >= lo && t < hi) ff.m_sources[fill[t]++] = std::uint32_t(s);
-        }
-      }
-    }
-  });
+  for_each_ray([&](std::uint32_t t, std::size_t s) { ff.m_sources[fill[t]++] = std::uint32_t(s); });
   ff.m_seconds_inversion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return ff;
 }

@@ -7,6 +7,7 @@
 
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
+#include <sylva/radiosity/patch_terms.hpp>
 
 namespace sylva {
 namespace {
@@ -14,40 +15,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Per-patch optical coefficients for all bands, flattened: [patch][band].
-struct PatchOptics {
-  std::vector<double> rf, tf, rb, tb;  // front/back reflectance and transmittance (of light arriving there)
-};
+using radiosity_detail::PatchOptics;
+using radiosity_detail::patch_optics;
 
-PatchOptics patch_optics(const Scene& scene, const std::vector<const ComponentOptics*>& optics, std::size_t nb) {
-  PatchOptics o;
-  const std::size_t n = scene.patch_count();
-  o.rf.resize(n * nb);
-  o.tf.resize(n * nb);
-  o.rb.resize(n * nb);
-  o.tb.resize(n * nb);
-  for (std::size_t i = 0; i < n; ++i) {
-    const ComponentOptics& c = *optics[scene.patch(PatchId(i)).component];
-    for (std::size_t b = 0; b < nb; ++b) {
-      o.rf[i * nb + b] = c.front.reflectance[b];
-      o.tf[i * nb + b] = c.front.transmittance[b];
-      o.rb[i * nb + b] = c.back.reflectance[b];
-      o.tb[i * nb + b] = c.back.transmittance[b];
-    }
-  }
-  return o;
-}
-
-// B from H for every patch: B_front = rf H_front + tb H_back, B_back = rb H_back + tf H_front.
+// B from H for every patch (radiosity_detail::scatter_patch).
 void scatter(const PatchOptics& o, std::size_t n, std::size_t nb, const std::vector<double>& h, std::vector<double>& b) {
   parallel_for_chunks(n, 4096, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t i = begin; i < end; ++i)
-      for (std::size_t k = 0; k < nb; ++k) {
-        const std::size_t p = i * nb + k;
-        const double hf = h[(2 * i) * nb + k], hb = h[(2 * i + 1) * nb + k];
-        b[(2 * i) * nb + k] = o.rf[p] * hf + o.tb[p] * hb;
-        b[(2 * i + 1) * nb + k] = o.rb[p] * hb + o.tf[p] * hf;
-      }
+    for (std::size_t i = begin; i < end; ++i) radiosity_detail::scatter_patch(o, nb, i, h.data(), b.data());
   });
 }
 
@@ -133,16 +107,9 @@ RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumi
   for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
 
   // Sources: the direct sun on each side, and the sky seen by each side.
-  sol.direct_irradiance.assign(sides * nb, 0.0);
-  std::vector<double> dh(sides * nb, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < nb; ++k) {
-      const double es = light.sun_normal_irradiance(k), sky = light.sky_irradiance(k);
-      sol.direct_irradiance[(2 * i) * nb + k] = es * m_direct.cos_front[i];
-      sol.direct_irradiance[(2 * i + 1) * nb + k] = es * m_direct.cos_back[i];
-      dh[(2 * i) * nb + k] = sol.direct_irradiance[(2 * i) * nb + k] + sky * ff.sky_fraction(std::uint32_t(2 * i));
-      dh[(2 * i + 1) * nb + k] = sol.direct_irradiance[(2 * i + 1) * nb + k] + sky * ff.sky_fraction(std::uint32_t(2 * i + 1));
-    }
+  std::vector<double> dh;
+  radiosity_detail::source_irradiance(
+      n, nb, m_direct, light, [&](std::size_t s) { return ff.sky_fraction(std::uint32_t(s)); }, sol.direct_irradiance, dh);
   EnergyBudget& e = sol.energy;
   e.components.assign(m_scene.components().begin(), m_scene.components().end());
   e.nominal_incident.resize(nb);

@@ -7,6 +7,7 @@ function(sylva_test name)
 endfunction()
 
 add_subdirectory(unit/core)
+add_subdirectory(unit/input)
 add_subdirectory(unit/scene)
 add_subdirectory(unit/raycast)
 add_subdirectory(unit/experiment)

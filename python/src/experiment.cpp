@@ -203,7 +203,9 @@ void bind_experiment(py::module_& m) {
       .def_property_readonly(
           "vaa_deg", [](const Experiment& x) { return views_vaa(x.views); },
           "The sensor's azimuth of each view, degrees in [0, 360), clockwise from north.")
-      .def_readonly("view_layout", &Experiment::view_layout, "'plane' or 'hemisphere'")
+      .def_property_readonly(
+          "view_layout", [](const Experiment& x) { return x.view_layout == ViewLayout::plane ? "plane" : "hemisphere"; },
+          "'plane' or 'hemisphere'")
       .def_property_readonly(
           "scene", [](const ExperimentPtr& x) { return std::shared_ptr<Scene>(x, &x->scene); },
           "The experiment's scene (shares the experiment's lifetime; do not change it before running).")

@@ -56,7 +56,7 @@ Scene scene_from_text(const std::string& text, const std::string& name, SceneRep
     return std::move(x.scene);
   }
   Scene s = build_scene(top.map("scene"), report);
-  top.finish({"scene"});
+  top.finish();
   return s;
 }
 

@@ -1,5 +1,6 @@
 # One library per concept; sylva::sylva links them all.
 add_subdirectory(core)
+add_subdirectory(input)
 add_subdirectory(scene)
 add_subdirectory(raycast)
 add_subdirectory(radiosity)
@@ -13,5 +14,5 @@ add_subdirectory(experiment)
 
 add_library(sylva INTERFACE)
 target_link_libraries(sylva INTERFACE
-  sylva::core sylva::scene sylva::raycast sylva::radiosity sylva::sensors sylva::photon sylva::lsystem sylva::plants sylva::crowns sylva::models sylva::experiment)
+  sylva::core sylva::input sylva::scene sylva::raycast sylva::radiosity sylva::sensors sylva::photon sylva::lsystem sylva::plants sylva::crowns sylva::models sylva::experiment)
 add_library(sylva::sylva ALIAS sylva)

@@ -48,7 +48,6 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       n.absorbed = c.get_or<std::string>("absorbed", n.absorbed);
       n.shaded_soil = c.get_or<std::string>("shaded_soil", n.shaded_soil);
       n.foliage = c.get_or<std::string>("foliage", n.foliage);
-      c.finish({"leaf", "bark", "transmitted", "absorbed", "shaded_soil", "foliage"});
     }
     first = false;
 
@@ -95,7 +94,7 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       if (keep_wood && set->scheme == CrownScheme::paper)
         e.fail("wood", "the paper scheme's facets are leaves only: wood needs scheme porous");
       const bool measure_gaps = e.get_or<bool>("measure_gaps", set->scheme == CrownScheme::porous);
-      e.finish({"from", "scheme", "components", "facets", "shells", "trunk_radius", "trunk_sides", "lad", "wood", "measure_gaps"});
+      e.finish();  // before the trees are converted
       std::vector<PlantReport> trees;
       std::string leaf_component = "leaf";
       for (const SceneReport::Kind& k : report.kinds) {
@@ -168,9 +167,6 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
       shape.segments = proto.segments;
       proto.leaf_area = favd * Ellipsoid(shape).volume();
     }
-    e.finish({"scheme", "components", "facets", "shells", "trunk_radius", "trunk_sides", "lad", "count", "density", "positions",
-              "placement", "min_spacing", "seed", "height", "crown_base", "vertical_radius", "horizontal_radius", "lai",
-              "leaf_area", "favd"});
     for (const Vec3& p : at) {
       CrownSpec s = proto;
       s.base = p;

@@ -7,7 +7,7 @@
 
 #include <sylva/crowns/crown.hpp>
 #include <sylva/experiment/scene_file.hpp>
-#include <sylva/experiment/yaml_input.hpp>
+#include <sylva/input/yaml_input.hpp>
 #include <sylva/raycast/ray_caster.hpp>
 
 namespace sylva {

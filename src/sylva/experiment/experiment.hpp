@@ -8,7 +8,7 @@
 #include <vector>
 
 #include <sylva/core/spectral.hpp>
-#include <sylva/experiment/yaml_input.hpp>
+#include <sylva/input/yaml_input.hpp>
 #include <sylva/photon/tracer.hpp>
 #include <sylva/radiosity/solver.hpp>
 #include <sylva/scene/optics.hpp>
@@ -23,6 +23,9 @@ struct ImageSpec {
   int width = 512, height = 512;  // pixels
   std::string band;               // a band name, or "rgb" for a composite of bands named red, green, blue
 };
+
+// How a run's views are laid out, which decides how brf.png is drawn.
+enum class ViewLayout { plane, hemisphere };
 
 // Which solver a run uses: the radiosity model, photon tracing (docs/photon.md), or both side by side.
 enum class SolverKind { radiosity, photon, both };
@@ -41,7 +44,7 @@ struct Experiment {
   PhotonOptions photon;
   BrfSensorOptions sensor;
   std::vector<ViewDirection> views;
-  std::string view_layout = "plane";  // plane or hemisphere: how brf.png is drawn
+  ViewLayout view_layout = ViewLayout::plane;
   double grid_zenith_step = 5, grid_azimuth_step = 15;  // hemisphere: the grid's spacing, degrees
   std::vector<ImageSpec> images;
   SceneReport scene_report;

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <sylva/experiment/yaml_input.hpp>
+#include <sylva/input/yaml_input.hpp>
 #include <sylva/scene/tile.hpp>
 
 namespace sylva {

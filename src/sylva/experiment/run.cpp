@@ -138,9 +138,9 @@ std::vector<std::string> planned_outputs(const Experiment& x) {
   f.insert(f.end(), {"energy.csv", "patches.csv", "scene.ply"});
   if (x.solver == SolverKind::both) {
     f.insert(f.end(), {"brf_photon.csv", "energy_photon.csv", "patches_photon.csv", "compare.csv"});
-    if (x.view_layout == "plane") f.push_back("compare.png");
+    if (x.view_layout == ViewLayout::plane) f.push_back("compare.png");
   }
-  if (x.view_layout == "plane") f.insert(f.end(), {"brf.png", "brf.svg"});
+  if (x.view_layout == ViewLayout::plane) f.insert(f.end(), {"brf.png", "brf.svg"});
   else
     for (const Band& b : x.bands) f.push_back(fmt::format("brf_polar_{}.png", b.name));
   for (std::size_t i = 0; i < x.images.size(); ++i) f.push_back(fmt::format("image_{}_{}.png", i, x.images[i].band));
@@ -213,12 +213,12 @@ RunResult run_experiment(const Experiment& x, const RunOptions& o) {
     const auto rows = compare_solvers(res.brf, res.photon->brf);
     write_text(out / "compare.csv", comparison_csv(x.bands, rows));
     wrote(out / "compare.csv");
-    if (x.view_layout == "plane") {
+    if (x.view_layout == ViewLayout::plane) {
       write_compare_plot(x, rows, out / "compare.png");
       wrote(out / "compare.png");
     }
   }
-  if (x.view_layout == "plane") {
+  if (x.view_layout == ViewLayout::plane) {
     write_brf_plot(x, res.brf, out);
     wrote(out / "brf.png");
     wrote(out / "brf.svg");

@@ -62,7 +62,6 @@ LeafAngleDistribution read_lad(YamlMap& m, const std::string& key) {
     } else {
       lad = LeafAngleDistribution::named(type);
     }
-    l.finish({"type", "chi", "mean_angle", "mu", "nu", "weights"});
     return lad;
   } catch (const InputError& e) {
     if (e.where()) throw;
@@ -85,7 +84,6 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
   if (e.has("parameters")) {
     YamlMap p = e.map("parameters");
     for (const std::string& k : p.keys()) spec.parameters[k] = p.get<double>(k);
-    p.finish({});
   }
   std::unique_ptr<PlantModel> model;
   try {
@@ -102,8 +100,7 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
   if (e.has("lai")) lai = e.get_number("lai", 1e-4, 50);
   std::optional<LeafAngleDistribution> lad;
   if (e.has("lad")) lad = read_lad(e, "lad");
-  e.finish({"model", "grammar", "parameters", "count", "density", "positions", "placement", "min_spacing", "seed", "lai",
-            "lad", "leaf_component", "wood_component"});
+  e.finish();  // before the plants grow
 
   SceneReport::Kind kind{model->name(), spec.leaf_component, {}, lai, lad ? lad->describe() : ""};
   const auto next_plant = [&] {
@@ -218,7 +215,6 @@ Scene build_scene(YamlMap m, SceneReport* report) {
     p.z_top = layer[1];
     p.seed = std::uint64_t(r.get_or<long long>("seed", 1));
     p.leaf_component = r.get_or<std::string>("component", "leaf");
-    r.finish({"count", "lai", "shape", "size", "layer", "seed", "component"});
     scene.append(make_random_canopy(p));
     if (report) report->leaf_components.push_back(p.leaf_component);
     note(fmt::format("random leaves: {} {}s of size {} m in [{}, {}] m", p.leaves,
@@ -229,7 +225,7 @@ Scene build_scene(YamlMap m, SceneReport* report) {
     for (YamlMap e : m.maps("leaf_clouds")) {
       const std::string leaves_name = e.get<std::string>("leaves"), crowns_name = e.get<std::string>("crowns");
       const std::string comp = e.get_or<std::string>("component", "leaf");
-      e.finish({"leaves", "crowns", "component"});
+      e.finish();  // before the files are read
       std::vector<Disc> leaves;
       std::vector<Vec3> at;
       try {
@@ -256,7 +252,7 @@ Scene build_scene(YamlMap m, SceneReport* report) {
     if (by == "material") opt.component_source = ObjComponentSource::material;
     else if (by == "group") opt.component_source = ObjComponentSource::group;
     else if (by != "auto") o.fail("components_from", fmt::format("'{}' is not one of auto, material, group", by));
-    o.finish({"file", "components_from"});
+    o.finish();  // before the file is read
     const ObjImportReport rep = read_obj(o.resolve_path(file), scene, opt);
     note(fmt::format("mesh {}: {} faces, {} patches, {} degenerate faces skipped", file, rep.faces, rep.patches,
                      rep.degenerate_skipped));
@@ -272,13 +268,14 @@ Scene build_scene(YamlMap m, SceneReport* report) {
     const double facet = g.get_number_or("facet", 0.1, 1e-4, 1e4);
     const double z = g.get_number_or("z", 0.0, -1e4, 1e4);
     const std::string comp = g.get_or<std::string>("component", "soil");
-    g.finish({"facet", "z", "component"});
     const std::size_t n = add_ground(scene, scene.add_component(comp), facet, z);
     if (report) report->ground_component = comp;
     note(fmt::format("ground: {} facets of {} m at z = {} m", n, facet, z));
   }
-  m.finish({"tile", "random_leaves", "leaf_clouds", "mesh", "plants", "understory", "crowns", "ground"});
-  if (scene.patch_count() == 0) throw InputError(m.where(), "the scene is empty: give plants, crowns, random_leaves, mesh or ground");
+  if (scene.patch_count() == 0) {
+    m.finish();  // a misspelt entry is the likely reason
+    throw InputError(m.where(), "the scene is empty: give plants, crowns, random_leaves, mesh or ground");
+  }
   return scene;
 }
 
@@ -291,7 +288,7 @@ Scene load_scene_file(const std::filesystem::path& file, SceneReport* report) {
     return std::move(x.scene);
   }
   Scene s = build_scene(top.map("scene"), report);
-  top.finish({"scene"});
+  top.finish();
   return s;
 }
 

@@ -8,7 +8,7 @@
 
 #include <optional>
 
-#include <sylva/experiment/yaml_input.hpp>
+#include <sylva/input/yaml_input.hpp>
 #include <sylva/plants/plant_model.hpp>
 #include <sylva/scene/scene.hpp>
 
@@ -30,7 +30,8 @@ struct SceneReport {
   std::shared_ptr<const CrownSet> crowns;  // simplified trees of `crowns:` entries (experiment/crowns_file.hpp)
 };
 
-// Builds the scene a `scene:` mapping describes.
+// Builds the scene a `scene:` mapping describes. Entries whose building takes long (plants, meshes, leaf
+// clouds, converted crowns) have their keys checked first; the caller checks the rest (YamlMap::finish).
 Scene build_scene(YamlMap scene, SceneReport* report = nullptr);
 
 // Reads a file whose top level holds `scene:` (and nothing else).

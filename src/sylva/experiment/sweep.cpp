@@ -45,7 +45,6 @@ std::vector<SweepAxis> axes_of(YamlMap& top) {
     } else if (v.IsMap()) {
       YamlMap r = sweep.map(key);
       const double from = r.get<double>("from"), to = r.get<double>("to"), step = r.get<double>("step");
-      r.finish({"from", "to", "step"});
       if (!(step > 0) || !(to >= from)) sweep.fail(key, fmt::format("range from {} to {} by {} is empty", from, to, step));
       const int n = int(std::floor((to - from) / step + 1e-9));
       if (n > 10000) sweep.fail(key, "more than 10^4 values");
@@ -56,7 +55,7 @@ std::vector<SweepAxis> axes_of(YamlMap& top) {
     if (axis.values.empty()) sweep.fail(key, "no values");
     axes.push_back(std::move(axis));
   }
-  sweep.finish({});
+  sweep.finish();
   if (axes.empty()) top.fail("sweep", "the sweep section is empty");
   return axes;
 }

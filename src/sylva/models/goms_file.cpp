@@ -5,25 +5,18 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <utility>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/yaml_input.hpp>
+#include <sylva/input/yaml_input.hpp>
 
 namespace sylva {
 namespace {
 
 constexpr std::size_t max_views = 100000;
-
-SourceLocation location(const std::string& file, const YAML::Mark& m) {
-  if (m.is_null()) return {file, 0, 0};
-  return {file, m.line + 1, m.column + 1};
-}
 
 bool valid_band_name(const std::string& s) {
   if (s.empty()) return false;
@@ -45,25 +38,18 @@ GomsBand read_band(YamlMap m) {
   b.signatures.z = signature(m, "rz");
   // LS92 gives one shadow signature; a shaded crown defaults to the shaded background's.
   b.signatures.t = m.has("rt") ? signature(m, "rt") : b.signatures.z;
-  m.finish({"name", "rc", "rg", "rz", "rt"});
   return b;
 }
 
-// YamlMap reads mappings, numbers and lists of numbers; `goms.bands` is a list of mappings, so it is taken
-// from the document's own node and each element handed to a YamlMap of its own.
-std::vector<GomsBand> read_bands(const YAML::Node& bands, const std::string& file, const SourceLocation& parent) {
-  if (!bands) throw InputError(parent, "goms.bands is missing: give a list of {name, rc, rg, rz} mappings");
-  if (!bands.IsSequence() || bands.size() == 0)
-    throw InputError(location(file, bands.Mark()),
-                     "goms.bands: expected a non-empty list of {name, rc, rg, rz} mappings");
+std::vector<GomsBand> read_bands(YamlMap& g) {
+  if (!g.has("bands")) throw InputError(g.where(), "goms.bands is missing: give a list of {name, rc, rg, rz} mappings");
+  const std::vector<YamlMap> items = g.maps("bands");
+  if (items.empty()) g.fail("bands", "expected a non-empty list of {name, rc, rg, rz} mappings");
   std::vector<GomsBand> out;
   std::set<std::string> names;
-  for (std::size_t i = 0; i < bands.size(); ++i) {
-    const std::string path = fmt::format("goms.bands[{}]", i);
-    GomsBand b = read_band(YamlMap(bands[i], file, path));
-    if (!names.insert(b.name).second)
-      throw InputError(location(file, bands[i]["name"].Mark()),
-                       fmt::format("{}.name: band '{}' is given twice", path, b.name));
+  for (const YamlMap& item : items) {
+    GomsBand b = read_band(item);
+    if (!names.insert(b.name).second) item.fail("name", fmt::format("band '{}' is given twice", b.name));
     out.push_back(std::move(b));
   }
   return out;
@@ -108,31 +94,17 @@ std::vector<ViewDirection> read_views(YamlMap& v, double plane) {
 
 GomsSweep read_sweep(const std::string& text, const std::string& name) {
   YamlMap top = YamlMap::load_string(text, name);  // YAML syntax errors with their line and column
-  YAML::Node root = YAML::Load(text);              // the same document, for the one list of mappings
   GomsSweep s;
-  {
-    YamlMap sun = top.map("sun");
-    s.sun_zenith_deg = zenith(sun, "zenith_deg");
-    s.sun_azimuth_deg = sun.get_number("azimuth_deg", 0.0, 360.0);
-    sun.finish({"zenith_deg", "azimuth_deg"});
-  }
-  {
-    YamlMap view = top.map("view");
-    s.plane_azimuth_deg = view.get_number_or("plane_azimuth_deg", s.sun_azimuth_deg, 0.0, 360.0);
-    s.views = read_views(view, s.plane_azimuth_deg);
-    view.finish({"plane_azimuth_deg", "zenith_deg"});
-  }
-  {
-    const SourceLocation where = top.map("goms").where();  // checks it is a mapping
-    YAML::Node goms = root["goms"];
-    const YAML::Node bands = std::as_const(goms)["bands"];
-    goms.remove("bands");
-    YamlMap g(goms, name, "goms");
-    s.parameters = read_parameters(g);
-    g.finish({"lambda_r2", "b_over_r", "h_over_b", "dh_over_b", "mutual_shadowing", "bands"});
-    s.bands = read_bands(bands, name, where);
-  }
-  top.finish({"sun", "view", "goms"});
+  YamlMap sun = top.map("sun");
+  s.sun_zenith_deg = zenith(sun, "zenith_deg");
+  s.sun_azimuth_deg = sun.get_number("azimuth_deg", 0.0, 360.0);
+  YamlMap view = top.map("view");
+  s.plane_azimuth_deg = view.get_number_or("plane_azimuth_deg", s.sun_azimuth_deg, 0.0, 360.0);
+  s.views = read_views(view, s.plane_azimuth_deg);
+  YamlMap g = top.map("goms");
+  s.parameters = read_parameters(g);
+  s.bands = read_bands(g);
+  top.finish();
   return s;
 }
 

@@ -62,7 +62,7 @@ TEST(Experiment, ParsesTheSketchOfTheDocs) {
 
 TEST(Experiment, BadInputNamesFileLineKeyAndValue) {
   EXPECT_EQ(error_of(replace(base, "sun: {zenith: 30", "sun: {zenit: 30")),
-            "x.yaml:12:7: unknown key 'sun.zenit' in sun (known keys: zenith, azimuth, irradiance)");
+            "x.yaml:12:7: unknown key 'sun.zenit' in sun (did you mean 'zenith'? known keys: zenith, azimuth, irradiance)");
   EXPECT_EQ(error_of(replace(base, "[0.07, 0.51], trans", "[0.07, 1.3], trans")),
             "x.yaml:6:23: materials.leaf.reflectance[1] = 1.3 (nir (867 nm)) is outside [0, 1]");
   EXPECT_EQ(error_of(replace(base, "transmittance: [0.03, 0.43]", "transmittance: [0.03, 0.53]")),
@@ -79,6 +79,31 @@ TEST(Experiment, BadInputNamesFileLineKeyAndValue) {
   EXPECT_EQ(error_of(replace(base, "{reflectance: [0.19, 0.56]}", "{kind: glass, reflectance: [0.19, 0.56]}")),
             "x.yaml:7:16: materials.soil.kind: 'glass' is not one of leaf, opaque, ground");
   EXPECT_EQ(error_of(replace(base, "seed: 3", "seed: three")), "x.yaml:1:7: seed: expected a whole number, found 'three'");
+  // Keys that only another kind of material reads.
+  EXPECT_EQ(error_of(replace(base, "soil: {reflectance: [0.19, 0.56]}",
+                             "soil: {kind: opaque, reflectance: [0.19, 0.56], back_transmittance: [0.1, 0.1]}")),
+            "x.yaml:7:71: materials.soil.back_transmittance: a opaque material transmits nothing; use kind: leaf");
+  EXPECT_EQ(error_of(replace(base, "soil: {reflectance: [0.19, 0.56]}",
+                             "soil: {reflectance: [0.19, 0.56], back_reflectance: [0.1, 0.1]}")),
+            "x.yaml:7:55: materials.soil.back_reflectance: a ground material is one-sided (its back is black); use kind: "
+            "opaque for two sides");
+}
+
+TEST(Experiment, EveryUnknownKeyIsReportedAtOnce) {
+  std::string text = replace(base, "sun: {zenith: 30", "sun: {zenit: 30");
+  text = replace(text, "rays: 256}", "rays: 256, ray: 3}");
+  text = replace(text, "ground: {facet: 0.25}", "ground: {facet: 0.25, fcet: 1}");
+  text = replace(text, "seed: 3", "seed: 3\nsed: 4");
+  EXPECT_EQ(error_of(text),
+            "x.yaml:2:1: unknown key 'sed' in the file (did you mean 'seed'? known keys: sweep, seed, bands, sun, sky, "
+            "radiosity, solver, photon, sensor, images, scene, materials)\n"
+            "x.yaml:13:7: unknown key 'sun.zenit' in sun (did you mean 'zenith'? known keys: zenith, azimuth, irradiance)\n"
+            "x.yaml:15:60: unknown key 'sensor.ray' in sensor (did you mean 'rays'? known keys: type, fov, distance, rays, "
+            "batches, final_gather, hemisphere, plane, zenith)");
+  // The settings are checked before the scene is built, the scene's own keys after.
+  EXPECT_EQ(error_of(replace(base, "ground: {facet: 0.25}", "ground: {facet: 0.25, fcet: 1}")),
+            "x.yaml:11:25: unknown key 'scene.ground.fcet' in scene.ground (did you mean 'facet'? known keys: facet, z, "
+            "component)");
 }
 
 TEST(Experiment, RunWritesEveryOutputAndRefusesToOverwrite) {

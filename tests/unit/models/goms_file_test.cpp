@@ -178,14 +178,14 @@ TEST(GomsFile, ErrorsNameFileLineKeyAndValue) {
                      "  bands: []\n"),
             "g.yaml:8:10: goms.bands: expected a non-empty list of {name, rc, rg, rz} mappings");
   EXPECT_EQ(error_of("    - {name: nir, rc: 0.46, rg: 0.15, rz: 0.05}", "    - 3"),
-            "g.yaml:10:7: goms.bands[1] must be a mapping of keys to values, found '3'");
+            "g.yaml:10:7: goms.bands[1]: expected a mapping, found '3'");
   EXPECT_EQ(error_of("name: nir", "name: 'n ir'"),
             "g.yaml:10:14: goms.bands[1].name: 'n ir' is not a band name (letters, digits, '_', '-', '.', '+')");
   EXPECT_EQ(error_of("name: nir", "name: visible"), "g.yaml:10:14: goms.bands[1].name: band 'visible' is given twice");
   EXPECT_EQ(error_of("rc: 0.46", "rc: 1.46"), "g.yaml:10:23: goms.bands[1].rc: 1.46 is outside [0, 1]");
   EXPECT_EQ(error_of("rc: 0.46, ", ""), "g.yaml:10:7: goms.bands[1].rc is missing");
   EXPECT_EQ(error_of("rz: 0.05}", "rz: 0.05, rx: 1}"),
-            "g.yaml:10:49: unknown key 'goms.bands[1].rx' in goms.bands[1] (known keys: name, rc, rg, rz, rt)");
+            "g.yaml:10:49: unknown key 'goms.bands[1].rx' in goms.bands[1] (did you mean 'rc'? known keys: name, rc, rg, rz, rt)");
   // the file
   EXPECT_EQ(error_of(std::string(base_text) + "extra: 1\n"),
             "g.yaml:11:1: unknown key 'extra' in the file (known keys: sun, view, goms)");

@@ -1,0 +1,89 @@
+#pragma once
+// Strict reading of YAML input files: every value is typed and range-checked where it is read, every
+// error names file:line:column, the key path and the value, and a key nobody read is an error.
+//
+// Which keys are known is not typed beside the reads: every YamlMap of one document shares a record of
+// the keys the code looked up (has(), get(), map(), ...) and of those it read. finish() then reports, at
+// once, every key of the mapping (and of the mappings opened below it) that was never read, each with its
+// own file:line:column and the keys that code looked up there (pbrt's looked-up flag; Mitsuba reports
+// every unqueried property the same way). A key is known exactly when the code that runs reads it: a key
+// that only another kind of entry reads (`back_transmittance` of an opaque material) is reported.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include <sylva/core/error.hpp>
+
+namespace sylva {
+
+namespace input_detail {
+struct Document;
+}
+
+// A YAML mapping whose keys are recorded as they are looked up and read.
+class YamlMap {
+ public:
+  // Parses a whole file; throws InputError with the parser's line and column on a syntax error.
+  static YamlMap load_file(const std::filesystem::path& file);
+  static YamlMap load_string(const std::string& text, const std::string& name);
+  // A mapping of a tree the caller already holds (a document of its own for the key records). `file`
+  // names it in messages and anchors relative paths; `path` is its key path ("" for a whole file).
+  static YamlMap from_node(YAML::Node node, const std::string& file, const std::string& path = "");
+
+  // Whether the key is present; either way the key becomes known here.
+  bool has(const std::string& key) const;
+  const YAML::Node& node() const { return m_node; }
+  // Marks a key as read by code that takes its value from node() itself.
+  void mark_read(const std::string& key);
+  template <typename T> T get(const std::string& key);
+  template <typename T> T get_or(const std::string& key, const T& fallback) {
+    return has(key) ? get<T>(key) : fallback;
+  }
+  // A number that must lie in [lo, hi].
+  double get_number(const std::string& key, double lo, double hi);
+  double get_number_or(const std::string& key, double fallback, double lo, double hi) {
+    return has(key) ? get_number(key, lo, hi) : fallback;
+  }
+  std::vector<double> get_numbers(const std::string& key, std::size_t count);  // count 0: any length
+  YamlMap map(const std::string& key);
+  // A list of mappings (`bands: [{name: red, nm: 671}, ...]`).
+  std::vector<YamlMap> maps(const std::string& key);
+  // The keys of this mapping, in file order (for mappings whose keys are names: materials, parameters).
+  std::vector<std::string> keys() const;
+
+  // Throws one InputError listing every key of this mapping, and of every mapping opened from it, that was
+  // not read: one line each, "file:line:column: unknown key 'a.b' in a (known keys: ...)". The keys
+  // reported once are not reported again by the finish() of an enclosing mapping.
+  void finish() const;
+  // finish() of several mappings at once: one InputError for all their unread keys, in file order.
+  static void finish_all(const std::vector<YamlMap>& maps);
+
+  SourceLocation where(const std::string& key) const;  // location of a key's value (or of the map)
+  SourceLocation where() const;
+  const std::string& file() const { return m_file; }
+  const std::string& path() const { return m_path; }
+  std::string key_path(const std::string& key) const { return m_path.empty() ? key : m_path + "." + key; }
+  // Resolves a path given in the file relative to the file's folder.
+  std::filesystem::path resolve_path(const std::string& value) const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+ private:
+  YamlMap(std::shared_ptr<input_detail::Document> doc, std::size_t parent, YAML::Node node, std::string file,
+          std::string path);
+  YAML::Node value(const std::string& key);
+  void collect_unread(std::vector<std::pair<SourceLocation, std::string>>& out) const;
+
+  std::shared_ptr<input_detail::Document> m_doc;
+  std::size_t m_record = 0;  // this mapping's entry in the document's records
+  YAML::Node m_node;
+  std::string m_file, m_path;
+};
+
+}  // namespace sylva

@@ -1,0 +1,1 @@
+sylva_test(input_test yaml_input_test.cpp)

@@ -45,24 +45,25 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
                   const Experiment& x = *loaded;
                   if (!global.quiet) {
                     for (const auto& l : x.scene_report.lines) fmt::print(stderr, "{}\n", l);
-                    fmt::print(stderr, "scene: {} patches, {} bands, {} views\n", x.scene.patch_count(), x.bands.size(),
+                    fmt::print(stderr, "scene: {} patches, {} bands, {} views\n", x.world.geometry().patch_count(), x.bands.size(),
                                x.views.size());
                   }
-                  fmt::print("{}\n", estimate_run(x).summary(x.scene.patch_count()));
+                  fmt::print("{}\n", estimate_run(x).summary(x.world.geometry().patch_count()));
                   r = run_experiment(x, {args->out, args->force});
                 });
             const Experiment& x = *loaded;
-            const RadiositySolution& s = r.radiosity;
-            if (x.solver == SolverKind::photon)
-              fmt::print("photon tracing (the albedos below are its estimates)\n");
+            const RadiativeSolution& s = r.primary().solution;
+            if (const auto& rep = s.radiosity)
+              fmt::print("radiosity: {} orders, {} (largest residual {:.1e}), {:.2f} s\n", rep->iterations,
+                         rep->converged ? "converged" : "NOT converged",
+                         *std::max_element(rep->residual.begin(), rep->residual.end()),
+                         rep->seconds_form_factors + rep->seconds_sun + rep->seconds_iteration);
             else
-              fmt::print("radiosity: {} orders, {} (largest residual {:.1e}), {:.2f} s\n", s.iterations,
-                         s.converged ? "converged" : "NOT converged", *std::max_element(s.residual.begin(), s.residual.end()),
-                         s.seconds_form_factors + s.seconds_sun + s.seconds_iteration);
+              fmt::print("photon tracing (the albedos below are its estimates)\n");
             for (std::size_t b = 0; b < x.bands.size(); ++b)
               fmt::print("  {:<8} albedo {:.4f}\n", x.bands[b].name, s.energy.albedo(b));
-            fmt::print("BRF: {} views x {} bands, {:.2f} s; total {:.2f} s\n", x.views.size(), x.bands.size(), r.seconds_brf,
-                       r.seconds_total);
+            fmt::print("BRF: {} views x {} bands, {:.2f} s; total {:.2f} s\n", x.views.size(), x.bands.size(),
+                       r.primary().seconds_brf, r.seconds_total);
             fmt::print("wrote {} files in {}\n", r.files.size(), args->out);
           }};
 }

@@ -81,27 +81,26 @@ fs::path irradiance_file(const fs::path& dir, double patches) { return dir / fmt
 Step run_step(double patches, Method method, const fs::path& dir) {
   Step st;
   const Experiment x = parse_experiment(canopy_yaml(patches), "dense_bench.yaml");
-  st.patches = x.scene.patch_count();
+  st.patches = x.world.geometry().patch_count();
   st.threads = thread_count();
   auto t0 = Clock::now();
-  const auto rc = make_ray_caster(x.scene);
+  x.world.caster();  // built on first use: here, so that its time stays apart
   st.seconds_caster = seconds_since(t0);
   t0 = Clock::now();
-  RadiositySolution r;
+  RadiativeSolution r;
   if (method == lists) {
-    RadiositySolver solver(x.scene, *rc, x.radiosity);
-    r = solver.solve(x.optics, x.light);
+    RadiositySolver solver(x.radiosity);
+    r = solver.solve(x.world);
     st.seconds_total = seconds_since(t0);
-    st.seconds_ff = r.seconds_form_factors;
+    st.seconds_ff = r.radiosity->seconds_form_factors;
     std::ofstream(irradiance_file(dir, patches), std::ios::binary)
         .write(reinterpret_cast<const char*>(r.irradiance.data()),
                std::streamsize(r.irradiance.size() * sizeof(double)));
   } else {
-    DenseRadiositySolver solver(x.scene, *rc, x.radiosity,
-                                method == jacobi ? DenseIteration::jacobi : DenseIteration::gauss_seidel);
-    r = solver.solve(x.optics, x.light);
+    DenseRadiositySolver solver(x.radiosity, method == jacobi ? DenseIteration::jacobi : DenseIteration::gauss_seidel);
+    r = solver.solve(x.world);
     st.seconds_total = seconds_since(t0);
-    st.seconds_ff = r.seconds_form_factors;
+    st.seconds_ff = r.radiosity->seconds_form_factors;
     st.seconds_fill = solver.seconds_fill();
     std::vector<double> ref(r.irradiance.size());
     std::ifstream in(irradiance_file(dir, patches), std::ios::binary);
@@ -111,10 +110,11 @@ Step run_step(double patches, Method method, const fs::path& dir) {
         st.difference = std::max(st.difference, std::abs(r.irradiance[i] - ref[i]) / std::max(ref[i], 1e-9));
     }
   }
-  st.storage = r.form_factor_bytes;
-  st.seconds_sun = r.seconds_sun;
-  st.seconds_solve = r.seconds_iteration;
-  st.iterations = r.iterations;
+  const RadiosityReport& report = *r.radiosity;
+  st.storage = report.form_factor_bytes;
+  st.seconds_sun = report.seconds_sun;
+  st.seconds_solve = report.seconds_iteration;
+  st.iterations = report.iterations;
   for (std::size_t k = 0; k < 2; ++k) {
     st.albedo[k] = r.energy.albedo(k);
     st.closure = std::max(st.closure, std::abs(r.energy.closure(k)) / r.energy.incident[k]);
@@ -288,12 +288,14 @@ int main(int argc, char** argv) {
   // The dense solver asked for a scene just past the limit: it refuses before casting or allocating.
   const double n_oom = std::ceil(dense_oom(available) / 1000) * 1000;
   const Experiment x = parse_experiment(canopy_yaml(n_oom), "dense_bench.yaml");
-  const auto rc = make_ray_caster(x.scene);
   const RadiosityOptions options = x.radiosity;
-  std::printf("asking the dense solver for %zu patches (memory limit %.2f GB):\n", x.scene.patch_count(),
+  std::printf("asking the dense solver for %zu patches (memory limit %.2f GB):\n", x.world.geometry().patch_count(),
               gb(double(memory_limit())));
   try {
-    DenseRadiositySolver solver(x.scene, *rc, options);
+    // The check DenseRadiositySolver::solve makes first, before it casts or allocates anything; solving
+    // here would cast the whole scene when the estimate fits.
+    DenseRadiositySolver solver(options);
+    check_dense_memory(x.world.geometry().patch_count(), options.form_factors.rays_per_side);
     std::printf("  accepted (the estimate fits)\n");
   } catch (const LimitError& e) {
     std::printf("  LimitError: %s\n", e.what());

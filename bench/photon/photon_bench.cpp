@@ -11,9 +11,11 @@
 #include <memory>
 #include <sylva/core/angles.hpp>
 #include <sylva/core/parallel.hpp>
+#include <sylva/core/progress.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/photon/tracer.hpp>
+#include <sylva/radiative/radiative_scene.hpp>
 #include <sylva/raycast/ray_caster.hpp>
 #include <sylva/scene/random_canopy.hpp>
 #include <vector>
@@ -25,12 +27,12 @@ namespace {
 constexpr std::size_t ray_count = 1 << 20;
 
 struct Fixture {
-  Scene scene;
-  OpticalTable optics;
-  std::unique_ptr<RayCaster> caster;
+  RadiativeScene world;  // sun at zenith 45, azimuth 180
+  const RayCaster* caster = nullptr;
   std::vector<Ray> rays, scattered, visibility;
 
-  Fixture() : optics(BandSet({{"blue", 446, {}}, {"green", 557, {}}, {"red", 671, {}}, {"nir", 867, {}}})) {
+  Fixture() {
+    Progress::set_default_mode(ProgressMode::Quiet);  // the tracer's progress lines would break up the table
     RandomCanopyParams p;
     p.tile = Tile::centred(20, 20);
     p.leaves = 100000;
@@ -38,11 +40,13 @@ struct Fixture {
     p.z_bottom = 1;
     p.z_top = 5;
     p.ground_facet = 0.5;
-    scene = make_random_canopy(p);
+    OpticalTable optics(BandSet({{"blue", 446, {}}, {"green", 557, {}}, {"red", 671, {}}, {"nir", 867, {}}}));
     // Table 1 of the aspen study.
     optics.add(ComponentOptics::ground("soil", {0.0506, 0.1455, 0.1880, 0.5624}));
     optics.add(ComponentOptics::two_sided("leaf", {0.0537, 0.1220, 0.0702, 0.5143}, {0.095, 0.081, 0.033, 0.4324}));
-    caster = make_ray_caster(scene);
+    world = RadiativeScene(make_random_canopy(p), std::move(optics), Illumination{});
+    caster = &world.caster();
+    const Scene& scene = world.geometry();
     Rng rng(1, 0);
     rays.resize(ray_count);
     for (Ray& r : rays) {
@@ -100,16 +104,15 @@ void photons(benchmark::State& state) {
   Fixture& f = fixture();
   set_thread_count(int(state.range(1)));
   const std::vector<ViewDirection> views = state.range(0) ? plane_sweep(180, -65, 65, 5) : std::vector<ViewDirection>{};
-  Illumination light;  // sun at zenith 45, azimuth 180
   PhotonOptions o;
   o.photons = state.range(0) ? 1 << 14 : 1 << 17;
   o.photons_per_batch = 1024;
   std::uint64_t n = 0, rays = 0, collisions = 0;
   for (auto _ : state) {
-    const PhotonSolution s = trace_photons(f.scene, *f.caster, f.optics, light, views, o);
-    n += s.photons;
-    rays += s.path_rays + s.visibility_rays;
-    collisions += s.collisions;
+    const RadiativeSolution s = trace_photons(f.world, views, o);
+    n += s.photon->photons;
+    rays += s.photon->path_rays + s.photon->visibility_rays;
+    collisions += s.photon->collisions;
     benchmark::DoNotOptimize(s.energy.reflected.data());
   }
   set_thread_count(0);

@@ -129,17 +129,17 @@ int main(int argc, char** argv) {
   auto t0 = Clock::now();
   Experiment x = load_experiment(file);
   const double t_scene = seconds_since(t0);
-  const Scene& s = x.scene;
+  const Scene& s = x.world.geometry();
   // A large scene (a forest stand): no full solve in one thread; form factors with fewer rays per side.
   const bool large = s.patch_count() > 300'000;
   if (rays_per_side == 0) rays_per_side = large ? 8 : x.radiosity.form_factors.rays_per_side;
   t0 = Clock::now();
-  const auto rc = make_ray_caster(s);
+  const RayCaster& rc = x.world.caster();  // built on first use: here, timed
   const double t_build = seconds_since(t0);
-  RadiositySolution r;
+  RadiativeSolution r;
   if (!large) {
-    RadiositySolver solver(s, *rc, x.radiosity);
-    r = solver.solve(x.optics, x.light);
+    RadiositySolver solver(x.radiosity);
+    r = solver.solve(x.world);
   }
   // The form factors again, alone, timed in CPU seconds (one thread), then in wall seconds with two.
   const std::vector<std::uint8_t> emits(2 * s.patch_count(), 1);
@@ -147,12 +147,12 @@ int main(int argc, char** argv) {
   fo.rays_per_side = rays_per_side;
   double c0 = cpu_seconds();
   t0 = Clock::now();
-  const FormFactors ff = FormFactors::build(s, *rc, fo, emits);
+  const FormFactors ff = FormFactors::build(x.world, fo, emits);
   const double ff_rate = double(ff.total_rays()) / (cpu_seconds() - c0);
   const double wall1 = seconds_since(t0);
   set_thread_count(2);
   t0 = Clock::now();
-  const FormFactors ff2 = FormFactors::build(s, *rc, fo, emits);
+  const FormFactors ff2 = FormFactors::build(x.world, fo, emits);
   const double wall2 = seconds_since(t0);
   set_thread_count(1);
   bool same = ff.total_rays() == ff2.total_rays();
@@ -221,8 +221,8 @@ int main(int argc, char** argv) {
     return n / (cpu_seconds() - t);
   };
   std::size_t ours_alone_hits = 0, ours_periodic_hits = 0;
-  const double ours_alone = large ? 0.0 : rate_of(*make_ray_caster(s, {.periodic = false}), ours_alone_hits);
-  const double ours_periodic = rate_of(*rc, ours_periodic_hits);
+  const double ours_alone = large ? 0.0 : rate_of(*x.world.make_caster({.periodic = false}), ours_alone_hits);
+  const double ours_periodic = rate_of(rc, ours_periodic_hits);
 
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -230,8 +230,8 @@ int main(int argc, char** argv) {
               s.patch_count(), s.triangles().size(), t_scene, t_build);
   if (!large)
     std::printf("form factors: %.3g rays in %.2f s, sunlit %.2f s, iteration %.2f s (%d orders), hit lists %.1f MB\n",
-                double(r.form_factor_rays), r.seconds_form_factors, r.seconds_sun, r.seconds_iteration, r.iterations,
-                r.form_factor_bytes / 1e6);
+                double(r.radiosity->form_factor_rays), r.radiosity->seconds_form_factors, r.radiosity->seconds_sun,
+                r.radiosity->seconds_iteration, r.radiosity->iterations, r.radiosity->form_factor_bytes / 1e6);
   std::printf("%zu rays of the solver's kind from %zu sides (every %zu-th), one thread (rays per CPU second):\n", n, sides, stride);
   if (!large)
     std::printf("  alone in space:    bare Embree %.3g (%.0f%% hit), our caster %.3g: ratio %.2f\n", bare_alone,

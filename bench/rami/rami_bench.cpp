@@ -73,15 +73,17 @@ int main(int argc, char** argv) {
   const RunResult r = run_experiment(x, {dir / "out", true});
   const double t_all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   double worst_se = 0;
-  for (const BrfView& v : r.brf)
+  const SolverRun& run = r.primary();
+  const RadiosityReport& rad = *run.solution.radiosity;
+  for (const BrfView& v : run.brf)
     for (const BrfBand& b : v.bands) worst_se = std::max(worst_se, b.standard_error);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("%zu patches, %zu views, %d threads\n", x.scene.patch_count(), x.views.size(), thread_count());
+  std::printf("%zu patches, %zu views, %d threads\n", x.world.geometry().patch_count(), x.views.size(), thread_count());
   std::printf("scene %.1f s; form factors %.1f s (%.3g rays, hit lists %.0f MB), sunlit %.1f s, iteration %.1f s (%d orders); "
               "BRF %.1f s; total %.1f s\n",
-              t_scene, r.radiosity.seconds_form_factors, double(r.radiosity.form_factor_rays), r.radiosity.form_factor_bytes / 1e6,
-              r.radiosity.seconds_sun, r.radiosity.seconds_iteration, r.radiosity.iterations, r.seconds_brf, t_all);
+              t_scene, rad.seconds_form_factors, double(rad.form_factor_rays), rad.form_factor_bytes / 1e6, rad.seconds_sun,
+              rad.seconds_iteration, rad.iterations, run.seconds_brf, t_all);
   std::printf("largest BRF standard error %.4f; peak memory %.0f MB\n", worst_se, ru.ru_maxrss / 1024.0);
   return 0;
 }

@@ -46,18 +46,21 @@ int main(int argc, char** argv) {
         side, leaves);
     const Experiment x = load_experiment(f);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto rc = make_ray_caster(x.scene);
-    RadiositySolver solver(x.scene, *rc, x.radiosity);
-    const RadiositySolution r = solver.solve(x.optics, x.light);
+    x.world.caster();  // built on first use: inside the timing, as before
+    RadiositySolver solver(x.radiosity);
+    const RadiativeSolution r = solver.solve(x.world);
+    const RadiosityReport& rad = *r.radiosity;
+    const std::size_t patches = x.world.geometry().patch_count();
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("%10.0f %10zu %10.1f %12.2f %12.2f   (peak %0.f MB, %d orders)\n", leaves, x.scene.patch_count(), side, t,
-                1e6 * t / double(x.scene.patch_count()), ru.ru_maxrss / 1024.0, r.iterations);
+    std::printf("%10.0f %10zu %10.1f %12.2f %12.2f   (peak %0.f MB, %d orders)\n", leaves, patches, side, t,
+                1e6 * t / double(patches), ru.ru_maxrss / 1024.0, rad.iterations);
     const FormFactors& ff = *solver.form_factors();
     std::printf("%10s form factors %.2f s (casting %.2f, inversion %.2f), sunlit %.2f s, iteration %.2f s\n", "",
-                r.seconds_form_factors, ff.seconds_casting(), ff.seconds_inversion(), r.seconds_sun, r.seconds_iteration);
-    logn.push_back(std::log(double(x.scene.patch_count())));
+                rad.seconds_form_factors, ff.seconds_casting(), ff.seconds_inversion(), rad.seconds_sun,
+                rad.seconds_iteration);
+    logn.push_back(std::log(double(patches)));
     logt.push_back(std::log(t));
   }
   double mx = 0, my = 0;

@@ -69,9 +69,10 @@ py::dict brf_dict(const BandSet& bands, const std::vector<BrfView>& brf) {
   };
   d["brf"] = field(&BrfBand::brf);
   d["standard_error"] = field(&BrfBand::standard_error);
-  d["single_leaf"] = field(&BrfBand::single_leaf);
-  d["single_soil"] = field(&BrfBand::single_soil);
-  d["multiple"] = field(&BrfBand::multiple);
+  // The names of brf.csv's columns (radiative/brf_view.hpp).
+  d["single_leaf"] = field(&BrfBand::single_canopy);
+  d["single_soil"] = field(&BrfBand::single_ground);
+  d["multiple"] = field(&BrfBand::multiple_and_sky);
   const auto fraction = [&](double ViewFractions::*member) {
     std::vector<double> f;
     for (const BrfView& v : brf) f.push_back(v.fractions.*member);
@@ -113,29 +114,14 @@ py::dict energy_dict(const BandSet& bands, const EnergyBudget& e) {
   }
   d["albedo"] = to_array<double>(albedo);
   d["closure"] = to_array<double>(closure);
-  return d;
-}
-
-// Per-patch results of a solution (radiosity or photon): both have H(), at() and absorbed().
-template <typename Solution>
-py::dict patch_dict(const Experiment& x, const Solution& sol, std::span<const float> sunlit) {
-  const Scene& scene = x.scene;
-  const auto optics = x.optics.resolve(scene);
-  const auto n = py::ssize_t(scene.patch_count()), nb = py::ssize_t(sol.bands.size());
-  auto h = new_array<double>({n, 2, nb});
-  auto absorbed = new_array<double>({n, nb});
-  for (py::ssize_t i = 0; i < n; ++i)
-    for (py::ssize_t b = 0; b < nb; ++b) {
-      const auto p = PatchId(i);
-      h.mutable_data()[(i * 2 + 0) * nb + b] = sol.H(p, Side::front, std::size_t(b));
-      h.mutable_data()[(i * 2 + 1) * nb + b] = sol.H(p, Side::back, std::size_t(b));
-      absorbed.mutable_data()[i * nb + b] = sol.absorbed(scene, optics, p, std::size_t(b));
-    }
-  py::dict d;
-  d["band"] = band_names(sol.bands);
-  d["irradiance"] = h;
-  d["absorbed"] = absorbed;
-  d["sunlit_fraction"] = to_array<double>(sunlit);
+  if (e.has_stderr()) {  // a Monte Carlo budget (photon tracing)
+    d["albedo_stderr"] = to_array<double>(e.albedo_stderr);
+    auto se = new_array<double>({py::ssize_t(e.absorbed_stderr.size()), nb});
+    for (py::ssize_t c = 0; c < py::ssize_t(e.absorbed_stderr.size()); ++c)
+      for (py::ssize_t b = 0; b < nb; ++b)
+        se.mutable_data()[c * nb + b] = e.absorbed_stderr[std::size_t(c)][std::size_t(b)];
+    d["absorbed_stderr"] = se;
+  }
   return d;
 }
 
@@ -144,6 +130,39 @@ py::array_t<double> per_side(const std::vector<double>& v, std::size_t patches, 
   auto a = new_array<double>({py::ssize_t(patches), 2, py::ssize_t(bands)});
   std::copy(v.begin(), v.begin() + std::ptrdiff_t(2 * patches * bands), a.mutable_data());
   return a;
+}
+
+// Per-patch results of a solution, whichever solver made it; a radiosity solution's exitance and direct
+// irradiance too (PatchResults documents them for the radiosity solver).
+py::dict patch_dict(const Experiment& x, const RadiativeSolution& sol) {
+  const RadiativeScene& world = x.world;
+  const auto n = py::ssize_t(world.geometry().patch_count()), nb = py::ssize_t(sol.bands.size());
+  auto h = new_array<double>({n, 2, nb});
+  auto absorbed = new_array<double>({n, nb});
+  for (py::ssize_t i = 0; i < n; ++i)
+    for (py::ssize_t b = 0; b < nb; ++b) {
+      const auto p = PatchId(i);
+      h.mutable_data()[(i * 2 + 0) * nb + b] = sol.H(p, Side::front, std::size_t(b));
+      h.mutable_data()[(i * 2 + 1) * nb + b] = sol.H(p, Side::back, std::size_t(b));
+      absorbed.mutable_data()[i * nb + b] = sol.absorbed(world, p, std::size_t(b));
+    }
+  py::dict d;
+  d["band"] = band_names(sol.bands);
+  d["irradiance"] = h;
+  d["absorbed"] = absorbed;
+  d["sunlit_fraction"] = to_array<double>(sol.sunlit);
+  if (sol.radiosity) {
+    d["exitance"] = per_side(sol.exitance, sol.patch_count, sol.bands.size());
+    d["direct_irradiance"] = per_side(sol.direct_irradiance, sol.patch_count, sol.bands.size());
+  }
+  return d;
+}
+
+// The photon tracer's run of a result; ValueError when none ran.
+const SolverRun& photon_run(const RunResult& r) {
+  const SolverRun* p = r.photon();
+  if (!p) throw py::value_error("the run traced no photons (solver 'radiosity')");
+  return *p;
 }
 
 std::string text_of(py::handle source) {
@@ -180,18 +199,18 @@ void bind_experiment(py::module_& m) {
           "wavelength_nm", [](const Experiment& x) { return to_array<double>(band_wavelengths(x.bands)); },
           "Centre wavelength of each band, nm.")
       .def_property_readonly(
-          "sun_zenith_deg", [](const Experiment& x) { return x.light.sun_zenith_deg; }, "degrees")
+          "sun_zenith_deg", [](const Experiment& x) { return x.world.light().sun_zenith_deg; }, "degrees")
       .def_property_readonly(
-          "sun_azimuth_deg", [](const Experiment& x) { return x.light.sun_azimuth_deg; },
+          "sun_azimuth_deg", [](const Experiment& x) { return x.world.light().sun_azimuth_deg; },
           "degrees, clockwise from north")
       .def_property_readonly(
-          "diffuse_fraction", [](const Experiment& x) { return x.light.diffuse_fraction; },
+          "diffuse_fraction", [](const Experiment& x) { return x.world.light().diffuse_fraction; },
           "E_sky / E_h; with a sky the BRF arrays are HDRF")
       .def_property_readonly(
           "horizontal_irradiance",
           [](const Experiment& x) {
             std::vector<double> v;
-            for (std::size_t b = 0; b < x.bands.size(); ++b) v.push_back(x.light.horizontal(b));
+            for (std::size_t b = 0; b < x.bands.size(); ++b) v.push_back(x.world.light().horizontal(b));
             return to_array<double>(v);
           },
           "E_h per band, W/m^2 on a horizontal plane at the top of the canopy.")
@@ -207,15 +226,16 @@ void bind_experiment(py::module_& m) {
           "view_layout", [](const Experiment& x) { return x.view_layout == ViewLayout::plane ? "plane" : "hemisphere"; },
           "'plane' or 'hemisphere'")
       .def_property_readonly(
-          "scene", [](const ExperimentPtr& x) { return std::shared_ptr<Scene>(x, &x->scene); },
-          "The experiment's scene (shares the experiment's lifetime; do not change it before running).")
+          "scene", [](const Experiment& x) { return std::make_shared<Scene>(x.world.geometry()); },
+          "A copy of the experiment's scene (changing it does not change the experiment, whose solvers and\n"
+          "ray caster share its geometry).")
       .def_property_readonly(
           "scene_notes", [](const Experiment& x) { return x.scene_report.lines; },
           "What the scene section built, as `sylva run` prints it.")
       .def("__repr__", [](const Experiment& x) {
-        return "<sylva.Experiment '" + x.name + "': " + std::to_string(x.scene.patch_count()) + " patches, " +
-               std::to_string(x.bands.size()) + " bands, " + std::to_string(x.views.size()) + " views, solver " +
-               solver_name(x.solver) + ">";
+        return "<sylva.Experiment '" + x.name + "': " + std::to_string(x.world.geometry().patch_count()) +
+               " patches, " + std::to_string(x.bands.size()) + " bands, " + std::to_string(x.views.size()) +
+               " views, solver " + solver_name(x.solver) + ">";
       });
 
   m.def(
@@ -246,11 +266,13 @@ void bind_experiment(py::module_& m) {
   py::class_<Run>(m, "_Run", "A finished run (use sylva.run_experiment, which wraps it in RunResult).")
       .def_readonly("experiment", &Run::experiment)
       .def_property_readonly("solver", [](const Run& r) { return solver_name(r.experiment->solver); })
-      .def("brf", [](const Run& r) { return brf_dict(r.experiment->bands, r.result.brf); })
-      .def("energy", [](const Run& r) { return energy_dict(r.experiment->bands, r.result.radiosity.energy); })
+      .def("brf", [](const Run& r) { return brf_dict(r.experiment->bands, r.result.primary().brf); })
+      .def("energy", [](const Run& r) { return energy_dict(r.experiment->bands, r.result.primary().solution.energy); })
       .def("radiosity",
-           [](const Run& r) {
-             const RadiositySolution& s = r.result.radiosity;
+           [](const Run& r) -> py::object {
+             const auto& report = r.result.primary().solution.radiosity;
+             if (!report) return py::none();  // solver 'photon'
+             const RadiosityReport& s = *report;
              py::dict d;
              d["iterations"] = s.iterations;
              d["converged"] = s.converged;
@@ -262,42 +284,22 @@ void bind_experiment(py::module_& m) {
              d["seconds_iteration"] = s.seconds_iteration;
              return d;
            })
-      .def("patches",
-           [](const Run& r) {
-             const Experiment& x = *r.experiment;
-             if (x.solver == SolverKind::photon) return patch_dict(x, *r.result.photon, r.result.photon->sunlit);
-             const RadiositySolution& s = r.result.radiosity;
-             py::dict d = patch_dict(x, s, s.direct.sunlit);
-             d["exitance"] = per_side(s.exitance, s.patch_count, s.bands.size());
-             d["direct_irradiance"] = per_side(s.direct_irradiance, s.patch_count, s.bands.size());
-             return d;
-           })
-      .def_property_readonly("has_photon", [](const Run& r) { return r.result.photon.has_value(); })
-      .def("photon_brf", [](const Run& r) { return brf_dict(r.experiment->bands, r.result.photon.value().brf); })
+      .def("patches", [](const Run& r) { return patch_dict(*r.experiment, r.result.primary().solution); })
+      .def_property_readonly("has_photon", [](const Run& r) { return r.result.photon() != nullptr; })
+      .def("photon_brf", [](const Run& r) { return brf_dict(r.experiment->bands, photon_run(r.result).brf); })
       .def("photon_energy",
            [](const Run& r) {
-             const PhotonSolution& p = r.result.photon.value();
+             const RadiativeSolution& p = photon_run(r.result).solution;
              py::dict d = energy_dict(r.experiment->bands, p.energy);
-             d["albedo_stderr"] = to_array<double>(p.albedo_stderr);
-             const auto nb = py::ssize_t(p.bands.size()), nc = py::ssize_t(p.absorbed_stderr.size());
-             auto a = new_array<double>({nc, nb});
-             for (py::ssize_t c = 0; c < nc; ++c)
-               for (py::ssize_t b = 0; b < nb; ++b)
-                 a.mutable_data()[c * nb + b] = p.absorbed_stderr[std::size_t(c)][std::size_t(b)];
-             d["absorbed_stderr"] = a;
-             d["photons"] = p.photons;
-             d["batches"] = p.batches;
-             d["seconds"] = p.seconds;
+             d["photons"] = p.photon->photons;
+             d["batches"] = p.photon->batches;
+             d["seconds"] = p.photon->seconds;
              return d;
            })
-      .def("photon_patches",
-           [](const Run& r) {
-             const PhotonSolution& p = r.result.photon.value();
-             return patch_dict(*r.experiment, p, p.sunlit);
-           })
+      .def("photon_patches", [](const Run& r) { return patch_dict(*r.experiment, photon_run(r.result).solution); })
       .def_property_readonly("seconds_total", [](const Run& r) { return r.result.seconds_total; })
       .def_property_readonly("seconds_scene", [](const Run& r) { return r.result.seconds_scene; })
-      .def_property_readonly("seconds_brf", [](const Run& r) { return r.result.seconds_brf; })
+      .def_property_readonly("seconds_brf", [](const Run& r) { return r.result.primary().seconds_brf; })
       .def_property_readonly("files", [](const Run& r) { return r.result.files; });
 
   m.def(

@@ -53,7 +53,7 @@ Scene scene_from_text(const std::string& text, const std::string& name, SceneRep
   if (top.keys() != std::vector<std::string>{"scene"}) {
     Experiment x = parse_experiment(text, name);
     if (report) *report = x.scene_report;
-    return std::move(x.scene);
+    return x.world.geometry();  // a copy: the experiment's geometry is shared by its radiative scene
   }
   Scene s = build_scene(top.map("scene"), report);
   top.finish();

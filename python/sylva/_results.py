@@ -167,8 +167,9 @@ def _brf_table(d: dict) -> BrfTable:
 
 
 def _patch_results(run, d: dict) -> PatchResults:
-    geometry = run.experiment.scene.patches()
-    components = run.experiment.scene.components
+    scene = run.experiment.scene  # a copy of the experiment's geometry: taken once
+    geometry = scene.patches()
+    components = scene.components
     return _build(PatchResults, {**geometry, **d}, components=components)
 
 

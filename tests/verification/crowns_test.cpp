@@ -22,10 +22,11 @@
 #include <sylva/scene/ground.hpp>
 #include <sylva/sensors/brf.hpp>
 
+#include "support/fixtures.hpp"
+
 using namespace sylva;
 
 namespace {
-const bool quiet = (Progress::set_default_mode(ProgressMode::Quiet), true);
 
 struct OneCrown {
   Scene scene{Tile::centred(20, 20)};
@@ -59,6 +60,8 @@ void rays_through(const Crown& c, const Vec3& d, int n, Fn&& fn) {
       fn(r, c.envelope.chord(r.origin, d));
     }
 }
+// A ray that left the crown: neither stopped by a facet nor returned to the side it left.
+bool escaped(const Hit& h) { return !h.hit() && h.kind != HitKind::returned; }
 }  // namespace
 
 TEST(PorousCrown, GapFractionIsBeersLawOverTheChords) {
@@ -132,12 +135,14 @@ TEST(PorousCrown, LightFromInsideCrossesTheCrownWithTheFarLayersGap) {
       q.position = sp.position + sp.normal * (1e-9 * k);
       const Ray ray = Ray::leaving(q, dir);
       const Hit h = st.caster->intersect(ray);
-      if (!h.hit()) {
-        ++out;
-      } else if (is_return(h, ray)) {
+      if (h.kind == HitKind::returned) {
         ++returned;
+        EXPECT_EQ(h.patch, f);
         EXPECT_EQ(h.side, Side::back);
+      } else if (escaped(h)) {
+        ++out;
       } else {
+        ASSERT_TRUE(h.hit());
         ++far;
         EXPECT_EQ(h.side, Side::back);
         EXPECT_EQ(st.set->crown_of_facet(h.patch), 0u);
@@ -183,7 +188,7 @@ TEST(PorousCrown, LightFromAnOverlappingCrownCrossesTheOtherWithItsGap) {
     SurfacePoint q = sp;
     q.position.y += 1e-7 * (k % 400);
     q.position.z += 1e-7 * (k / 400);
-    out += !caster->intersect(Ray::leaving(q, d)).hit();
+    out += escaped(caster->intersect(Ray::leaving(q, d)));
   }
   const double expected = layer(a, sp.position, d) * b.gap(d, 0.5 * whole);
   EXPECT_NEAR(double(out) / n, expected, 4 * std::sqrt(0.25 / n) + 2e-3);
@@ -200,19 +205,19 @@ TEST(PorousCrown, EmissionOfAnOuterSideIsWeightedByWhatItWouldIntercept) {
     const Vec3 d = fr.to_world(local);
     const double a = layer(c, sp.position, d);
     const int n = 20000;
-    int escaped = 0, returned = 0;
+    int left = 0, returned = 0;
     for (int k = 0; k < n; ++k) {
       SurfacePoint q = sp;
       q.position = sp.position + sp.normal * (1e-9 * k);
       const Ray ray = Ray::leaving(q, d);
       const Hit h = st.caster->intersect(ray);
-      if (!h.hit())
-        ++escaped;
+      if (escaped(h))
+        ++left;
       else
-        returned += is_return(h, ray) && h.side == Side::front;
+        returned += h.kind == HitKind::returned && h.patch == f && h.side == Side::front;
     }
-    EXPECT_EQ(escaped + returned, n);
-    EXPECT_NEAR(double(escaped) / n, a, 4 * std::sqrt(a * (1 - a) / n) + 1e-3);
+    EXPECT_EQ(left + returned, n);
+    EXPECT_NEAR(double(left) / n, a, 4 * std::sqrt(a * (1 - a) / n) + 1e-3);
   }
 }
 
@@ -243,28 +248,30 @@ TEST(PorousCrown, DirectLightOnAFacetIsWhatItIntercepts) {
 }
 
 namespace {
-// A periodic 8 m stand of four porous crowns over soil (shells as given), two bands.
-struct PorousStand {
-  Scene scene{Tile::centred(8, 8)};
-  std::shared_ptr<CrownSet> set = std::make_shared<CrownSet>();
-  OpticalTable optics{BandSet({{"red", 671, {}}, {"nir", 867, {}}})};
-  PorousStand(double lai, int shells) {
-    for (const Vec3& p : {Vec3{-2, -2, 0}, Vec3{2, -1.5, 0}, Vec3{-1.5, 2, 0}, Vec3{1.8, 2.2, 0}}) {
-      CrownSpec s;
-      s.base = p;
-      s.height = 6;
-      s.crown_base = 2;
-      s.horizontal_radius = 1.3;
-      s.leaf_area = lai * 64 / 4;
-      s.shells = shells;
-      set->add(scene, s);
-    }
-    add_ground(scene, scene.add_component("soil"), 0.25, 0.0);
-    optics.add(ComponentOptics::two_sided("leaf", BandValues({0.07, 0.51}), BandValues({0.03, 0.43})));
-    optics.add(ComponentOptics::opaque("bark", BandValues({0.2, 0.5})));
-    optics.add(ComponentOptics::ground("soil", BandValues({0.19, 0.56})));
+// A periodic 8 m stand of four porous crowns over soil (shells as given), two bands, under a sun at 40
+// degrees; the porous trials drawn from seed 5.
+RadiativeScene porous_stand(double lai, int shells) {
+  Scene scene(Tile::centred(8, 8));
+  auto set = std::make_shared<CrownSet>();
+  for (const Vec3& p : {Vec3{-2, -2, 0}, Vec3{2, -1.5, 0}, Vec3{-1.5, 2, 0}, Vec3{1.8, 2.2, 0}}) {
+    CrownSpec s;
+    s.base = p;
+    s.height = 6;
+    s.crown_base = 2;
+    s.horizontal_radius = 1.3;
+    s.leaf_area = lai * 64 / 4;
+    s.shells = shells;
+    set->add(scene, s);
   }
-};
+  add_ground(scene, scene.add_component("soil"), 0.25, 0.0);
+  OpticalTable optics{BandSet({{"red", 671, {}}, {"nir", 867, {}}})};
+  optics.add(ComponentOptics::two_sided("leaf", BandValues({0.07, 0.51}), BandValues({0.03, 0.43})));
+  optics.add(ComponentOptics::opaque("bark", BandValues({0.2, 0.5})));
+  optics.add(ComponentOptics::ground("soil", BandValues({0.19, 0.56})));
+  Illumination l;
+  l.sun_zenith_deg = 40;
+  return RadiativeScene(std::move(scene), std::move(optics), l, std::move(set), 5);
+}
 }  // namespace
 
 TEST(PorousCrown, RadiosityAndPhotonsAgree) {
@@ -272,24 +279,24 @@ TEST(PorousCrown, RadiosityAndPhotonsAgree) {
   // series (1 / (1 - f)), the photons are emitted again one by one. BRF within 3 combined standard
   // errors or 3% (the BRF sensor takes a porous facet's multiple scattering as its patch mean, the
   // photons see it point by point), albedo and absorption within 0.005 of the incident flux.
-  PorousStand st(1.0, 2);
-  const auto caster = make_porous_caster(make_ray_caster(st.scene), st.scene, st.set, 5);
-  Illumination l;
-  l.sun_zenith_deg = 40;
+  const RadiativeScene world = porous_stand(1.0, 2);
+  ASSERT_TRUE(world.has_porous_crowns());
   RadiosityOptions ro;
   ro.sun_samples = 64;
-  RadiositySolver solver(st.scene, *caster, ro);
-  const RadiositySolution rad = solver.solve(st.optics, l);
-  ASSERT_TRUE(rad.converged);
+  RadiositySolver solver(ro);
+  const RadiativeSolution rad = solver.solve(world);
+  ASSERT_TRUE(rad.radiosity.has_value());
+  ASSERT_TRUE(rad.radiosity->converged);
   ASSERT_FALSE(rad.re_emission.empty());
   const auto views = plane_sweep(180, -60, 60, 20);
   BrfSensorOptions so;
   so.rays_per_view = 16384;
-  const auto brf = compute_brf(st.scene, *caster, st.optics, rad, l, views, so);
+  const auto brf = compute_brf(world, rad, views, so);
   PhotonOptions po;
   po.photons = 1 << 18;
-  const PhotonSolution pho = trace_photons(st.scene, *caster, st.optics, l, views, po);
-  for (const SolverComparison& c : compare_solvers(brf, pho.brf)) {
+  const RadiativeSolution pho = trace_photons(world, views, po);
+  ASSERT_EQ(pho.brf_estimates.size(), views.size());
+  for (const SolverComparison& c : compare_solvers(brf, pho.brf_estimates)) {
     std::printf("band %zu vza %+3.0f: radiosity %.5f photons %.5f (%.2f sigma)\n", c.band, c.view.vza_deg,
                 c.brf_radiosity, c.brf_photon, c.sigmas());
     EXPECT_LE(std::abs(c.difference), std::max(3 * c.combined_stderr, 0.03 * c.brf_photon))
@@ -297,7 +304,7 @@ TEST(PorousCrown, RadiosityAndPhotonsAgree) {
   }
   for (std::size_t b = 0; b < 2; ++b) {
     EXPECT_NEAR(rad.energy.albedo(b), pho.energy.albedo(b), 0.005) << b;
-    for (std::size_t c = 0; c < st.scene.components().size(); ++c)
+    for (std::size_t c = 0; c < world.geometry().components().size(); ++c)
       EXPECT_NEAR(rad.energy.absorbed_fraction(c, b), pho.energy.absorbed_fraction(c, b), 0.005) << b << " " << c;
   }
 }
@@ -308,17 +315,12 @@ TEST(PorousCrown, EnergyClosesAndTheSunIsCountedOnce) {
   // also reach the ground, nor light passed through a crown its far side).
   for (double lai : {0.3, 3.0})
     for (int shells : {1, 3}) {
-      PorousStand st(lai, shells);
-      Scene& scene = st.scene;
-      const auto& set = st.set;
-      const OpticalTable& t = st.optics;
-      Illumination l;
-      l.sun_zenith_deg = 40;
-      const auto caster = make_porous_caster(make_ray_caster(scene), scene, set, 5);
+      const RadiativeScene world = porous_stand(lai, shells);
+      ASSERT_TRUE(world.has_porous_crowns());
       RadiosityOptions o;
       o.sun_samples = 64;
-      RadiositySolver solver(scene, *caster, o);
-      const RadiositySolution r = solver.solve(t, l);
+      RadiositySolver solver(o);
+      const RadiativeSolution r = solver.solve(world);
       for (std::size_t b = 0; b < 2; ++b) {
         EXPECT_NEAR(r.energy.closure(b) / r.energy.incident[b], 0.0, 1e-9);
         EXPECT_NEAR(r.energy.incident[b] / r.energy.nominal_incident[b], 1.0, 0.01) << "lai " << lai;
@@ -341,11 +343,11 @@ TEST(PorousCrown, ConvertedAspensMatchTheRealisticPlotInTheNir) {
   std::vector<std::vector<BrfView>> runs;
   for (const char* file : {"paper-aspen-soil.yaml", "paper-simplified-aspen.yaml"}) {
     const Experiment x = load_experiment(std::filesystem::path(SYLVA_SOURCE_DIR) / "examples" / file);
-    const auto caster = make_experiment_caster(x.scene, x.scene_report, x.seed);
-    RadiositySolver solver(x.scene, *caster, x.radiosity);
-    const RadiositySolution r = solver.solve(x.optics, x.light);
-    ASSERT_TRUE(r.converged) << file;
-    runs.push_back(compute_brf(x.scene, *caster, x.optics, r, x.light, x.views, x.sensor));
+    RadiositySolver solver(x.radiosity);
+    const RadiativeSolution r = solver.solve(x.world);
+    ASSERT_TRUE(r.radiosity.has_value()) << file;
+    ASSERT_TRUE(r.radiosity->converged) << file;
+    runs.push_back(compute_brf(x.world, r, x.views, x.sensor));
   }
   const auto& real = runs[0];
   const auto& simple = runs[1];

@@ -2,40 +2,44 @@
 
 #include <gtest/gtest.h>
 
-#include "paper_fixture.hpp"
-
 #include <cmath>
+#include <filesystem>
+#include <stdexcept>
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/parallel.hpp>
-#include <filesystem>
-
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/radiosity/solver.hpp>
 #include <sylva/scene/ground.hpp>
 #include <sylva/scene/random_canopy.hpp>
 
+#include "support/paper.hpp"
+
 using namespace sylva;
-using namespace sylva::testing;
+using namespace sylva::test;
 
 namespace {
 
-RadiositySolution solve(const Scene& s, const OpticalTable& t, const Illumination& l, int rays = 64, std::uint64_t seed = 1) {
-  const auto rc = make_ray_caster(s);
+RadiativeSolution solve(const RadiativeScene& world, int rays = 64, std::uint64_t seed = 1) {
   RadiosityOptions o;
   o.form_factors.rays_per_side = rays;
   o.form_factors.seed = seed;
-  RadiositySolver solver(s, *rc, o);
-  return solver.solve(t, l);
+  RadiositySolver solver(o);
+  RadiativeSolution r = solver.solve(world);
+  // The tests read the solver's report: its absence is a failure, not undefined behaviour.
+  if (!r.radiosity) throw std::logic_error("radiosity solution without its report");
+  return r;
 }
 
 }  // namespace
 
 TEST(Radiosity, FlatLambertianSoilReflectsRhoExactly) {
-  Scene s(Tile::centred(2, 2));
-  add_ground(s, s.add_component("soil"), 0.25);
+  Scene ground(Tile::centred(2, 2));
+  add_ground(ground, ground.add_component("soil"), 0.25);
   OpticalTable t = paper_optics();
-  const RadiositySolution r = solve(s, t, light(45, 0.3));
+  const RadiativeScene world(std::move(ground), t, light(45, 0.3));
+  const Scene& s = world.geometry();
+  const RadiativeSolution r = solve(world);
   for (std::size_t b = 0; b < 4; ++b) {
     const double rho = t.find("soil")->front.reflectance[b];
     for (PatchId p = 0; p < s.patch_count(); ++p) {
@@ -50,12 +54,11 @@ TEST(Radiosity, FlatLambertianSoilReflectsRhoExactly) {
 }
 
 TEST(Radiosity, WhiteFurnaceReflectsEverything) {
-  const Scene s = canopy(2.0);
   OpticalTable t(BandSet({{"white", 550, {}}}));
   t.add(ComponentOptics::ground("soil", {1.0}));
   t.add(ComponentOptics::two_sided("leaf", {0.6}, {0.4}));
-  const RadiositySolution r = solve(s, t, light(30, 0.25));
-  ASSERT_TRUE(r.converged);
+  const RadiativeSolution r = solve(RadiativeScene(canopy(2.0), t, light(30, 0.25)));
+  ASSERT_TRUE(r.radiosity->converged);
   EXPECT_NEAR(r.energy.albedo(0), 1.0, 1e-4);
   for (std::size_t c = 0; c < 2; ++c) EXPECT_NEAR(r.energy.absorbed_fraction(c, 0), 0.0, 1e-12);
   EXPECT_EQ(r.energy.lost[0], 0.0);
@@ -63,23 +66,25 @@ TEST(Radiosity, WhiteFurnaceReflectsEverything) {
 }
 
 TEST(Radiosity, BlackCanopyGivesFirstOrderTermsOnly) {
-  const Scene s = canopy(1.5);
   OpticalTable t(BandSet({{"red", 671, {}}}));
   t.add(ComponentOptics::ground("soil", {0.2}));
   t.add(ComponentOptics::two_sided("leaf", {0.0}, {0.0}));
-  const RadiositySolution r = solve(s, t, light(40, 0.0));
-  EXPECT_LE(r.iterations, 2);
-  for (std::size_t i = 0; i < r.exitance.size(); ++i) ASSERT_NEAR(r.exitance[i], r.exitance_direct1[i], 1e-15);
+  const RadiativeSolution r = solve(RadiativeScene(canopy(1.5), t, light(40, 0.0)));
+  EXPECT_LE(r.radiosity->iterations, 2);
+  ASSERT_EQ(r.first_exitance.size(), r.exitance.size());
+  for (std::size_t i = 0; i < r.exitance.size(); ++i) ASSERT_NEAR(r.exitance[i], r.first_exitance[i], 1e-15);
 }
 
 TEST(Radiosity, SingleHorizontalLeafOverBlackSoil) {
-  Scene s(Tile::centred(4, 4));
-  add_ground(s, s.add_component("soil"), 0.5);
-  const PatchId leaf = s.add_disc({0.3, -0.2, 1.0}, {0, 0, 1}, 0.2, s.add_component("leaf"));
+  Scene one_leaf(Tile::centred(4, 4));
+  add_ground(one_leaf, one_leaf.add_component("soil"), 0.5);
+  const PatchId leaf = one_leaf.add_disc({0.3, -0.2, 1.0}, {0, 0, 1}, 0.2, one_leaf.add_component("leaf"));
   OpticalTable t(BandSet({{"green", 557, {}}, {"nir", 867, {}}}));
   t.add(ComponentOptics::ground("soil", {0.0, 0.0}));
   t.add(ComponentOptics::two_sided("leaf", {0.1, 0.45}, {0.05, 0.40}));
-  const RadiositySolution r = solve(s, t, light(30, 0.2));
+  const RadiativeScene world(std::move(one_leaf), t, light(30, 0.2));
+  const Scene& s = world.geometry();
+  const RadiativeSolution r = solve(world);
   const double area = s.patch(leaf).area;
   for (std::size_t b = 0; b < 2; ++b) {
     // The top sees the whole sky and the sun: E_h. The bottom sees only the black soil: 0.
@@ -92,13 +97,14 @@ TEST(Radiosity, SingleHorizontalLeafOverBlackSoil) {
     EXPECT_NEAR(r.energy.reflected[b], rho * area, 1e-12);
     EXPECT_NEAR(r.energy.absorbed[1][b], (1 - rho - tau) * area, 1e-12);
   }
-  EXPECT_EQ(r.direct.sunlit[leaf], 1.0f);
+  EXPECT_EQ(r.sunlit[leaf], 1.0f);
 }
 
 TEST(Radiosity, EnergyClosesForTable1OpticsInEveryBand) {
-  const Scene s = canopy(2.5);
-  const RadiositySolution r = solve(s, paper_optics(), light(45, 0.2));
-  ASSERT_TRUE(r.converged);
+  const RadiativeScene world(canopy(2.5), paper_optics(), light(45, 0.2));
+  const Scene& s = world.geometry();
+  const RadiativeSolution r = solve(world);
+  ASSERT_TRUE(r.radiosity->converged);
   for (std::size_t b = 0; b < 4; ++b) {
     EXPECT_NEAR(r.energy.closure(b), 0.0, 1e-12 * r.energy.incident[b]) << b;
     EXPECT_LT(r.energy.unconverged[b], 1e-5 * r.energy.incident[b]);
@@ -115,26 +121,25 @@ TEST(Radiosity, EnergyClosesForTable1OpticsInEveryBand) {
 }
 
 TEST(Radiosity, NearConservativeNirLeavesConverge) {
-  const Scene s = canopy(4.0);
   OpticalTable t(BandSet({{"nir", 867, {}}}));
   t.add(ComponentOptics::ground("soil", {0.5624}));
   t.add(ComponentOptics::two_sided("leaf", {0.50}, {0.45}));
-  const RadiositySolution r = solve(s, t, light(45, 0.0));
-  ASSERT_TRUE(r.converged);
-  EXPECT_LT(r.residual[0], 1e-6);
-  EXPECT_LT(r.iterations, 300);
+  const RadiativeSolution r = solve(RadiativeScene(canopy(4.0), t, light(45, 0.0)));
+  ASSERT_TRUE(r.radiosity->converged);
+  EXPECT_LT(r.radiosity->residual[0], 1e-6);
+  EXPECT_LT(r.radiosity->iterations, 300);
   EXPECT_NEAR(r.energy.closure(0), 0.0, 1e-12 * r.energy.incident[0]);
 }
 
 TEST(Radiosity, DoublingRaysChangesResultsOnlyWithinTheirNoise) {
   // Albedo and leaf absorption with K and 4K rays per side, each over 4 seeds: the means agree within
   // 3 standard errors of their difference (estimated from the seed-to-seed spread).
-  const Scene s = canopy(2.0, 1.5);
-  const OpticalTable t = paper_optics();
+  const RadiativeScene world(canopy(2.0, 1.5), paper_optics(), light(45, 0.0));
+  const Scene& s = world.geometry();
   auto stats = [&](int k) {
     std::vector<double> albedo, absorbed;
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const RadiositySolution r = solve(s, t, light(45, 0.0), k, seed);
+      const RadiativeSolution r = solve(world, k, seed);
       albedo.push_back(r.energy.albedo(3));
       absorbed.push_back(r.energy.absorbed_fraction(*s.find_component("leaf"), 2));
     }
@@ -155,14 +160,14 @@ TEST(Radiosity, DoublingRaysChangesResultsOnlyWithinTheirNoise) {
 }
 
 TEST(Radiosity, ResultsDoNotDependOnThreadCount) {
-  const Scene s = canopy(1.5, 1.5);
+  const RadiativeScene world(canopy(1.5, 1.5), paper_optics(), light(45, 0.2));
   set_thread_count(1);
-  const RadiositySolution one = solve(s, paper_optics(), light(45, 0.2));
+  const RadiativeSolution one = solve(world);
   set_thread_count(0);
-  const RadiositySolution all = solve(s, paper_optics(), light(45, 0.2));
+  const RadiativeSolution all = solve(world);
   EXPECT_EQ(one.exitance, all.exitance);
   EXPECT_EQ(one.energy.reflected, all.energy.reflected);
-  EXPECT_EQ(one.iterations, all.iterations);
+  EXPECT_EQ(one.radiosity->iterations, all.radiosity->iterations);
 }
 
 TEST(Radiosity, EnergyClosesOnThePapersAspenScenes) {
@@ -172,10 +177,10 @@ TEST(Radiosity, EnergyClosesOnThePapersAspenScenes) {
     Experiment x = load_experiment(std::filesystem::path(SYLVA_SOURCE_DIR) / "examples" / file);
     x.radiosity.form_factors.rays_per_side = 9;
     x.radiosity.sun_samples = 4;
-    const auto rc = make_ray_caster(x.scene);
-    RadiositySolver solver(x.scene, *rc, x.radiosity);
-    const RadiositySolution r = solver.solve(x.optics, x.light);
-    ASSERT_TRUE(r.converged) << file;
+    RadiositySolver solver(x.radiosity);
+    const RadiativeSolution r = solver.solve(x.world);
+    ASSERT_TRUE(r.radiosity.has_value()) << file;
+    ASSERT_TRUE(r.radiosity->converged) << file;
     for (std::size_t b = 0; b < 4; ++b) {
       EXPECT_NEAR(r.energy.closure(b), 0.0, 1e-12 * r.energy.incident[b]) << file << " band " << b;
       EXPECT_NEAR(r.energy.incident[b], r.energy.nominal_incident[b], 0.01 * r.energy.nominal_incident[b]) << file;

@@ -38,10 +38,15 @@ struct Pair {
   PatchId a = 0, b = 0;
 };
 
+// The form factors are cast through the radiative scene's caster, which is periodic: the 100 m tile
+// keeps the neighbouring tiles' images of the 1 m rectangles out of reach of all but the most grazing
+// rays (a share of the rays far below the tolerances). The optics and the sun do not enter the factors.
 FormFactors factors(const Scene& s, int k, std::uint64_t seed = 3) {
-  const auto rc = make_ray_caster(s, {.periodic = false});
+  OpticalTable optics(BandSet({{"grey", 550, {}}}));
+  optics.add(ComponentOptics::two_sided("x", {0.5}, {0.0}));
+  const RadiativeScene world(s, std::move(optics), Illumination{});
   std::vector<std::uint8_t> emits(2 * s.patch_count(), 1);
-  return FormFactors::build(s, *rc, {.rays_per_side = k, .seed = seed}, emits);
+  return FormFactors::build(world, {.rays_per_side = k, .seed = seed}, emits);
 }
 
 double sigma(double f, int k) { return std::sqrt(f * (1 - f) / k); }

@@ -1,6 +1,6 @@
 #pragma once
 // Small fixed-size vector math and orthonormal frames.
-// Frame of the scene (docs/conventions): right-handed, x east, y north, z up, metres.
+// Frame of the scene (docs/physics.md): right-handed, x east, y north, z up, metres.
 
 #include <algorithm>
 #include <cmath>

@@ -5,5 +5,5 @@ add_library(sylva_crowns
   porous_caster.cpp
   paper_scheme.cpp
 )
-target_link_libraries(sylva_crowns PUBLIC sylva::scene sylva::raycast sylva::plants PRIVATE sylva_warnings)
+target_link_libraries(sylva_crowns PUBLIC sylva::scene sylva::raycast PRIVATE sylva_warnings)
 add_library(sylva::crowns ALIAS sylva_crowns)

@@ -10,7 +10,7 @@
 // and its facets then carry the mixed optics of leaves and bark (crown_foliage_optics below). Real crowns
 // are clumped (leaves on shoots, shoots on branches) and let more light through than a random medium of
 // the same density: a clumping index Omega_c <= 1 multiplies the exponent (Nilson 1971), measured on the
-// realistic tree when one is converted (simplify_trees).
+// realistic tree when one is converted (plants/to_crowns.hpp).
 // Porous crowns may be M nested shells of facets (the envelope and M - 1 scaled copies inside it), so that
 // light scattered inside a crown crosses the foliage outside it on its way out, as in a turbid volume;
 // M = 1 is the envelope alone.
@@ -29,9 +29,7 @@
 #include <vector>
 
 #include <sylva/crowns/ellipsoid.hpp>
-#include <sylva/plants/lad.hpp>
-#include <sylva/plants/plant_model.hpp>
-#include <sylva/raycast/ray_caster.hpp>
+#include <sylva/scene/lad.hpp>
 #include <sylva/scene/optics.hpp>
 #include <sylva/scene/scene.hpp>
 
@@ -126,36 +124,6 @@ class CrownSet {
   std::vector<std::uint32_t> m_facet_owner;  // per patch id from m_first, crown index or no_index
   PatchId m_first = 0;
 };
-
-// Conversion of realistic trees (their PlantReports in `scene`) into simplified ones with the same crown
-// envelope (height and crown base from the tree, horizontal semi-axis half its crown diameter, the axis
-// through the middle of its leaves' horizontal extent) and the same leaf area (of `leaf_component`); the
-// rest (resolution, trunk, LAD) from `prototype`. Reports the patch counts before and after.
-//   keep_wood: the surface of the tree's other patches (bark) whose centroids lie above its crown base
-//     becomes the crown's wood_area.
-//   measure_gaps: a caster of `scene` (open, not periodic) through which each tree's gap fraction is
-//     measured: parallel rays over its envelope from `gap_directions` directions (zeniths 0-80 degrees),
-//     `gap_rays` x `gap_rays` per direction, on a square that covers the crown with a margin; a ray is
-//     intercepted if it meets a patch of the tree above its crown base (leaves outside the envelope
-//     too). The clumping index is the Omega_c for which the simplified crown, by Beer's law over the
-//     same lines' chords, intercepts as many (bisection in [0.02, 1.5]): the same projected
-//     interception, direction by direction on average.
-struct ConversionOptions {
-  bool keep_wood = false;
-  const RayCaster* measure_gaps = nullptr;
-  int gap_rays = 48;
-};
-struct ConversionReport {
-  std::size_t realistic_patches = 0, simplified_patches = 0;  // trees only (no ground)
-  double realistic_leaf_area = 0, simplified_leaf_area = 0;  // m^2
-  double wood_area = 0;  // m^2, bark above the crown bases, kept in the crowns (keep_wood)
-  double clumping_min = 1, clumping_max = 1, clumping_mean = 1;  // measured (measure_gaps)
-  std::uint64_t gap_rays = 0;  // rays cast to measure them
-  double reduction() const { return simplified_patches ? double(realistic_patches) / simplified_patches : 0.0; }
-};
-std::vector<CrownSpec> simplify_trees(const Scene& scene, const std::vector<PlantReport>& trees,
-                                      const std::string& leaf_component, const CrownSpec& prototype,
-                                      const ConversionOptions& options = {}, ConversionReport* report = nullptr);
 
 // The optics of crown_foliage: per band and side, rho = (1 - f) rho_leaf + f rho_bark and
 // tau = (1 - f) tau_leaf, f = crowns.wood_share(). InputError if leaf or bark is one-sided.

@@ -40,7 +40,7 @@ class PorousCaster final : public RayCaster {
       if (uniform(h, 0) >= interception(m_crowns->crowns()[*c], ray.origin, ray.direction)) {
         const Patch& patch = m_scene.patch(ray.exclude_patch);
         Hit back;
-        back.kind = HitKind::patch;
+        back.kind = HitKind::returned;
         back.patch = ray.exclude_patch;
         back.triangle = ray.exclude_triangle;
         back.side = dot(ray.direction, patch.normal) > 0 ? Side::front : Side::back;

@@ -13,7 +13,7 @@
 // trapped inside. The same a(x, d) weighs everything a facet does:
 //   - intersect(): every facet met (front or back, of any crown) stops the ray with a, else the ray goes
 //     on. A ray leaving a facet (its emission along d, from either side) leaves with a(x, d) and is
-//     otherwise returned to the side it left (a hit on that patch and side at distance 0): by
+//     otherwise returned to the side it left (HitKind::returned, raycast/ray.hpp): by
 //     reciprocity a layer that intercepts light arriving along -d with a(d) sends light along d in
 //     proportion to a(d). A returned ray is not an interaction: the light is emitted again (the
 //     radiosity solver sums the returns as a series, the photon tracer re-emits the photon): no light is

@@ -8,13 +8,12 @@
 #include <sylva/crowns/crown.hpp>
 #include <sylva/experiment/scene_file.hpp>
 #include <sylva/input/yaml_input.hpp>
-#include <sylva/raycast/ray_caster.hpp>
+#include <sylva/radiative/illumination.hpp>
+#include <sylva/scene/optics.hpp>
 
 namespace sylva {
 
-struct Experiment;
-
-// Adds the trees of the `crowns:` entries to `scene`. An entry with `from: plants` replaces the trees
+// Builds the trees of the `crowns:` entries into `scene`. An entry with `from: plants` replaces the trees
 // grown so far from `plants:` entries by simplified ones (same envelope, same leaf area): `scene` is
 // rebuilt without them. Records the crowns in report.crowns.
 void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& report);
@@ -22,12 +21,9 @@ void build_crowns(std::vector<YamlMap> entries, Scene& scene, SceneReport& repor
 // After the materials are read, before they are resolved: the optics of the crowns' mixed foliage (leaves
 // and wood, crowns/crown.hpp crown_foliage_optics) unless a material of that name is given. InputError
 // naming the missing material if leaf or bark has none.
-void add_crown_optics(Experiment& x);
+void add_crown_optics(SceneReport& report, OpticalTable& optics);
 
 // After the whole experiment is read (the paper scheme needs the sun): labels the facets.
-void finish_crowns(Experiment& x);
-
-// The ray caster of an experiment's scene: porous crowns, if it has any, over the default caster.
-std::unique_ptr<RayCaster> make_experiment_caster(const Scene& scene, const SceneReport& report, std::uint64_t seed);
+void finish_crowns(Scene& scene, SceneReport& report, const Illumination& light, std::uint64_t seed);
 
 }  // namespace sylva

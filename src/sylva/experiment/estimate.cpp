@@ -15,7 +15,7 @@ constexpr std::uint64_t bvh_bytes_per_primitive = 160;
 
 RunEstimate estimate_run(const Experiment& x) {
   RunEstimate e;
-  const Scene& s = x.scene;
+  const Scene& s = x.world.geometry();
   const std::uint64_t patches = s.patch_count(), sides = 2 * patches, bands = x.bands.size();
   const std::uint64_t primitives = s.triangles().size() + s.discs().size();
   e.scene_bytes = patches * sizeof(Patch) + s.triangles().size() * (sizeof(Triangle) + sizeof(Vec3f) + sizeof(float)) +
@@ -35,10 +35,10 @@ RunEstimate estimate_run(const Experiment& x) {
   if (x.solver != SolverKind::radiosity) {
     e.photons = x.photon.traced();
     // Per-batch tallies of every view (a few terms each) and component, per band, for the standard
-    // errors; fixed-point accumulators per patch side and band.
+    // errors; fixed-point accumulators per patch side and band; the solution's four per-side arrays.
     const std::uint64_t components = s.components().size();
     e.photon_bytes = x.photon.batches() * (4 * std::uint64_t(x.views.size()) + 2 * components + 4) * bands * sizeof(double) +
-                     sides * bands * sizeof(std::int64_t) + patches * sizeof(std::int64_t);
+                     sides * bands * sizeof(std::int64_t) + sides * sizeof(std::int64_t) + 4 * sides * bands * sizeof(double);
   }
   return e;
 }
@@ -54,8 +54,8 @@ std::string RunEstimate::summary(std::size_t patches) const {
 void check_run_memory(const Experiment& x) {
   const RunEstimate e = estimate_run(x);
   check_memory(e.total_bytes(), fmt::format("the run ({}; form factors {} for {} patch sides x {} rays)",
-                                            e.summary(x.scene.patch_count()), format_bytes(e.form_factor_bytes),
-                                            2 * x.scene.patch_count(), x.radiosity.form_factors.rays_per_side));
+                                            e.summary(x.world.geometry().patch_count()), format_bytes(e.form_factor_bytes),
+                                            2 * x.world.geometry().patch_count(), x.radiosity.form_factors.rays_per_side));
 }
 
 }  // namespace sylva

@@ -133,17 +133,22 @@ ViewSet read_views(YamlMap& s, const Illumination& light) {
   return out;
 }
 
-void read_sun(YamlMap& top, Experiment& x) {
-  if (!top.has("sun")) return;
-  YamlMap s = top.map("sun");
-  x.light.sun_zenith_deg = s.get_number_or("zenith", 45, 0, 89);
-  x.light.sun_azimuth_deg = s.get_number_or("azimuth", 180, 0, 359.999999);
-  if (s.has("irradiance")) {
-    const auto v = s.get_numbers("irradiance", x.bands.size());
-    for (double e : v)
-      if (!(e > 0)) s.fail("irradiance", fmt::format("{} W/m^2 is not positive", e));
-    x.light.horizontal_irradiance = BandValues(v);
+Illumination read_light(YamlMap& top, const BandSet& bands) {
+  Illumination light;
+  if (top.has("sun")) {
+    YamlMap s = top.map("sun");
+    light.sun_zenith_deg = s.get_number_or("zenith", 45, 0, 89);
+    light.sun_azimuth_deg = s.get_number_or("azimuth", 180, 0, 359.999999);
+    if (s.has("irradiance")) {
+      const auto v = s.get_numbers("irradiance", bands.size());
+      for (double e : v)
+        if (!(e > 0)) s.fail("irradiance", fmt::format("{} W/m^2 is not positive", e));
+      light.horizontal_irradiance = BandValues(v);
+    }
   }
+  if (top.has("sky")) light.diffuse_fraction = top.map("sky").get_number_or("diffuse_fraction", 0, 0, 1);
+  light.validate(bands);
+  return light;
 }
 
 void read_solvers(YamlMap& top, Experiment& x) {
@@ -170,11 +175,11 @@ void read_solvers(YamlMap& top, Experiment& x) {
   }
 }
 
-void read_sensor(YamlMap& top, Experiment& x) {
+void read_sensor(YamlMap& top, const Illumination& light, Experiment& x) {
   x.sensor.seed = x.seed;
   if (!top.has("sensor")) {
     YamlMap empty = YamlMap::load_string("{}", top.file());
-    set_views(x, read_views(empty, x.light));
+    set_views(x, read_views(empty, light));
     return;
   }
   YamlMap s = top.map("sensor");
@@ -187,7 +192,7 @@ void read_sensor(YamlMap& top, Experiment& x) {
   x.sensor.rays_per_view = int(s.get_number_or("rays", 16384, 16, 1 << 26));
   x.sensor.batches = int(s.get_number_or("batches", 16, 2, 1024));
   x.sensor.gather_rays = int(s.get_number_or("final_gather", x.sensor.gather_rays, 0, 4096));
-  set_views(x, read_views(s, x.light));
+  set_views(x, read_views(s, light));
 }
 
 void read_images(YamlMap& top, Experiment& x) {
@@ -206,15 +211,17 @@ void read_images(YamlMap& top, Experiment& x) {
   }
 }
 
-// The scene first: it says which component is the ground, which the materials' default kinds follow.
-void read_scene_and_materials(YamlMap& top, Experiment& x) {
-  x.scene = build_scene(top.map("scene"), &x.scene_report);
+// The scene, then the materials (the ground the scene has decides their default kinds), then what the
+// crowns add to both; the radiative scene of all of it.
+RadiativeScene read_world(YamlMap& top, Experiment& x, const Illumination& light) {
+  Scene scene = build_scene(top.map("scene"), &x.scene_report);
   const std::string& ground = x.scene_report.ground_component;
+  OpticalTable optics(x.bands);
   YamlMap materials = top.map("materials");
-  for (const std::string& key : materials.keys()) x.optics.add(read_material(materials.map(key), key, x.bands, key == ground));
-  add_crown_optics(x);
-  x.optics.resolve(x.scene);  // every component of the scene has optics
-  finish_crowns(x);           // the paper scheme's labels depend on the sun
+  for (const std::string& key : materials.keys()) optics.add(read_material(materials.map(key), key, x.bands, key == ground));
+  add_crown_optics(x.scene_report, optics);
+  finish_crowns(scene, x.scene_report, light, x.seed);  // the paper scheme's labels depend on the sun
+  return RadiativeScene(std::move(scene), std::move(optics), light, x.scene_report.crowns, x.seed);
 }
 
 }  // namespace
@@ -232,23 +239,20 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& text, con
   if (seed < 0) top.fail("seed", fmt::format("{} is negative", seed));
   x.seed = std::uint64_t(seed);
   x.bands = read_bands(top);
-  x.optics = OpticalTable(x.bands);
-  read_sun(top, x);
-  if (top.has("sky")) x.light.diffuse_fraction = top.map("sky").get_number_or("diffuse_fraction", 0, 0, 1);
+  const Illumination light = read_light(top, x.bands);
   read_solvers(top, x);
-  read_sensor(top, x);
+  read_sensor(top, light, x);
   read_images(top, x);
   if (x.solver != SolverKind::radiosity && x.sensor.projection == Projection::perspective)
     top.fail("solver", "photon tracing estimates the orthographic BRF only; use sensor.type: orthographic");
   if (x.solver == SolverKind::photon && !x.images.empty())
     top.fail("solver", "images are rendered from the radiosity solution; use solver: radiosity or both");
-  x.light.validate(x.bands);
   // Every key of the sections read so far is checked before the scene, the long part, is built; the
   // scene and the materials are read next (their own keys are checked at the end).
   for (const char* later : {"scene", "materials"})
     if (top.has(later)) top.mark_read(later);
   top.finish();
-  read_scene_and_materials(top, x);
+  x.world = read_world(top, x, light);
   top.finish();
   return x;
 }

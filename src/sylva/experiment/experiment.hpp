@@ -8,11 +8,11 @@
 #include <vector>
 
 #include <sylva/core/spectral.hpp>
+#include <sylva/experiment/scene_file.hpp>
 #include <sylva/input/yaml_input.hpp>
 #include <sylva/photon/tracer.hpp>
+#include <sylva/radiative/radiative_scene.hpp>
 #include <sylva/radiosity/solver.hpp>
-#include <sylva/scene/optics.hpp>
-#include <sylva/experiment/scene_file.hpp>
 #include <sylva/sensors/brf.hpp>
 
 namespace sylva {
@@ -36,9 +36,8 @@ struct Experiment {
   std::string source;        // the file's text, kept in run.json
   std::uint64_t seed = 1;
   BandSet bands;
-  OpticalTable optics;
-  Scene scene;
-  Illumination light;
+  // The scene as solvers and sensors see it: geometry, optics, sun and sky, crowns and their caster.
+  RadiativeScene world;
   SolverKind solver = SolverKind::radiosity;
   RadiosityOptions radiosity;
   PhotonOptions photon;

@@ -9,12 +9,10 @@
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/core/cancel.hpp>
 #include <sylva/core/parallel.hpp>
-#include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/estimate.hpp>
 #include <sylva/experiment/plot.hpp>
 #include <sylva/photon/compare.hpp>
-#include <sylva/photon/patch_results.hpp>
-#include <sylva/radiosity/patch_results.hpp>
+#include <sylva/radiative/patch_results.hpp>
 #include <sylva/sensors/image.hpp>
 #include <sylva/version_info.hpp>
 
@@ -51,40 +49,17 @@ std::string fractions_csv(const std::vector<BrfView>& brf) {
   return s;
 }
 
-// With `photon`, its standard errors follow as albedo_stderr and absorbed_<component>_stderr.
-std::string energy_csv(const Experiment& x, const EnergyBudget& e, const PhotonSolution* photon = nullptr) {
-  std::string s = "band,wavelength_nm,incident_w,nominal_incident_w,albedo";
-  for (const auto& c : e.components) s += ",absorbed_" + c;
-  s += ",lost,unconverged,closure";
-  if (photon) {
-    s += ",albedo_stderr";
-    for (const auto& c : e.components) s += ",absorbed_" + c + "_stderr";
-  }
-  s += "\n";
-  for (std::size_t b = 0; b < x.bands.size(); ++b) {
-    fmt::format_to(std::back_inserter(s), "{},{:g},{:.9g},{:.9g},{:.7f}", x.bands[b].name, x.bands[b].centre_nm, e.incident[b],
-                   e.nominal_incident[b], e.albedo(b));
-    for (std::size_t c = 0; c < e.components.size(); ++c) fmt::format_to(std::back_inserter(s), ",{:.7f}", e.absorbed_fraction(c, b));
-    fmt::format_to(std::back_inserter(s), ",{:.3e},{:.3e},{:.3e}", e.lost[b] / e.incident[b], e.unconverged[b] / e.incident[b],
-                   e.closure(b) / e.incident[b]);
-    if (photon) {
-      fmt::format_to(std::back_inserter(s), ",{:.7f}", photon->albedo_stderr[b]);
-      for (std::size_t c = 0; c < e.components.size(); ++c) fmt::format_to(std::back_inserter(s), ",{:.7f}", photon->absorbed_stderr[c][b]);
-    }
-    s += "\n";
-  }
-  return s;
-}
+std::string band_label(const Band& b) { return fmt::format("{} {:g} nm", b.name, b.centre_nm); }
 
 // The two solvers' BRFs as a relative difference per band, with +-1 combined standard error.
 void write_compare_plot(const Experiment& x, const std::vector<SolverComparison>& rows, const std::filesystem::path& png) {
   PlotSpec p;
-  p.title = fmt::format("{}: radiosity against photon tracing, sun zenith {:g}", x.name, x.light.sun_zenith_deg);
+  p.title = fmt::format("{}: radiosity against photon tracing, sun zenith {:g}", x.name, x.world.light().sun_zenith_deg);
   p.x_label = "view zenith (degrees; > 0 on the sun's side)";
   p.y_label = "(radiosity - photon) / photon, %";
   for (std::size_t b = 0; b < x.bands.size(); ++b) {
     PlotSeries s;
-    s.label = fmt::format("{} {:g} nm", x.bands[b].name, x.bands[b].centre_nm);
+    s.label = band_label(x.bands[b]);
     for (const SolverComparison& c : rows) {
       if (c.band != b || !(c.brf_photon > 0)) continue;
       s.x.push_back(c.view.vza_deg);
@@ -93,19 +68,22 @@ void write_compare_plot(const Experiment& x, const std::vector<SolverComparison>
     }
     p.series.push_back(std::move(s));
   }
-  p.marker_x = x.light.sun_zenith_deg;
+  p.marker_x = x.world.light().sun_zenith_deg;
   p.marker_label = "sun";
   write_plot(p, png);
 }
 
+std::string brf_kind(const Experiment& x) { return x.world.light().diffuse_fraction > 0 ? "HDRF" : "BRF"; }
+
 void write_brf_plot(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& out) {
+  const Illumination& light = x.world.light();
   PlotSpec p;
-  p.title = fmt::format("{}: BRF, sun zenith {:g}, azimuth {:g}", x.name, x.light.sun_zenith_deg, x.light.sun_azimuth_deg);
+  p.title = fmt::format("{}: BRF, sun zenith {:g}, azimuth {:g}", x.name, light.sun_zenith_deg, light.sun_azimuth_deg);
   p.x_label = "view zenith (degrees; > 0 on the sun's side)";
-  p.y_label = x.light.diffuse_fraction > 0 ? "HDRF" : "BRF";
+  p.y_label = brf_kind(x);
   for (std::size_t b = 0; b < x.bands.size(); ++b) {
     PlotSeries s;
-    s.label = fmt::format("{} {:g} nm", x.bands[b].name, x.bands[b].centre_nm);
+    s.label = band_label(x.bands[b]);
     for (const BrfView& v : brf) {
       s.x.push_back(v.view.vza_deg);
       s.y.push_back(v.bands[b].brf);
@@ -113,23 +91,211 @@ void write_brf_plot(const Experiment& x, const std::vector<BrfView>& brf, const 
     }
     p.series.push_back(std::move(s));
   }
-  p.marker_x = x.light.sun_zenith_deg;
+  p.marker_x = light.sun_zenith_deg;
   p.marker_label = "sun";
   write_plot(p, out / "brf.png", out / "brf.svg");
 }
 
+// A hemispherical grid: one polar map per band.
+void write_polar_plot(const Experiment& x, const std::vector<BrfView>& brf, std::size_t b, const std::filesystem::path& path) {
+  const Illumination& light = x.world.light();
+  PolarSpec p;
+  p.title = fmt::format("{}: {}, sun zenith {:g}, azimuth {:g}", x.name, band_label(x.bands[b]), light.sun_zenith_deg,
+                        light.sun_azimuth_deg);
+  p.value_label = brf_kind(x);
+  for (const BrfView& v : brf) {
+    p.zenith.push_back(v.view.zenith_deg());
+    p.azimuth.push_back(v.view.vaa_deg);
+    p.value.push_back(v.bands[b].brf);
+  }
+  p.zenith_step = x.grid_zenith_step;
+  p.azimuth_step = x.grid_azimuth_step;
+  p.marker = std::pair{light.sun_zenith_deg, light.sun_azimuth_deg};
+  write_polar_plot(p, path);
+}
+
+// Writes the run's files in the order planned_outputs() names them; `wrote` records each.
+class OutputWriter {
+ public:
+  OutputWriter(const Experiment& x, const RunOptions& o, RunResult& res) : m_x(x), m_out(o.out), m_res(res) {}
+
+  // brf, fractions, energy and per-patch tables of one solver, named with `suffix` (_photon).
+  void tables(const SolverRun& run, const std::string& suffix, bool with_geometry) {
+    text("brf" + suffix + ".csv", brf_csv_header() + brf_csv_rows(m_x.bands, run.brf));
+    if (run.solution.brf_estimates.empty() && suffix.empty()) text("fractions.csv", fractions_csv(run.brf));
+    text("energy" + suffix + ".csv", energy_csv(m_x.bands, run.solution.energy));
+    write_patch_csv(m_x.world, run.solution, path("patches" + suffix + ".csv"));
+    wrote("patches" + suffix + ".csv");
+    if (!with_geometry) return;
+    write_patch_ply(m_x.world, run.solution, path("scene.ply"));
+    wrote("scene.ply");
+  }
+
+  void comparison(const SolverRun& radiosity, const SolverRun& photon) {
+    const auto rows = compare_solvers(radiosity.brf, photon.brf);
+    text("compare.csv", comparison_csv(m_x.bands, rows));
+    if (m_x.view_layout != ViewLayout::plane) return;
+    write_compare_plot(m_x, rows, path("compare.png"));
+    wrote("compare.png");
+  }
+
+  void plots(const std::vector<BrfView>& brf) {
+    if (m_x.view_layout == ViewLayout::plane) {
+      write_brf_plot(m_x, brf, m_out);
+      wrote("brf.png");
+      wrote("brf.svg");
+      return;
+    }
+    for (std::size_t b = 0; b < m_x.bands.size(); ++b) {
+      const std::string name = fmt::format("brf_polar_{}.png", m_x.bands[b].name);
+      write_polar_plot(m_x, brf, b, path(name));
+      wrote(name);
+    }
+  }
+
+  void images(const RadiativeSolution& solution) {
+    if (m_x.images.empty()) return;
+    const RadianceField field(m_x.world, solution);
+    for (std::size_t i = 0; i < m_x.images.size(); ++i) {
+      const ImageSpec& im = m_x.images[i];
+      const RadianceImage img = render_radiance(field, im.view, im.width, im.height);
+      const std::string name = fmt::format("image_{}_{}.png", i, im.band);
+      const BandSet& bands = m_x.bands;
+      if (im.band == "rgb")
+        write_true_colour_png(img, *bands.find("red"), *bands.find("green"), *bands.find("blue"), path(name));
+      else
+        write_false_colour_png(img, *bands.find(im.band), path(name));
+      wrote(name);
+    }
+  }
+
+  void text(const std::string& name, const std::string& content) {
+    write_text(path(name), content);
+    wrote(name);
+  }
+
+ private:
+  std::filesystem::path path(const std::string& name) const { return m_out / name; }
+  // An interruption while the outputs are written stops between two files: those written are complete.
+  void wrote(const std::string& name) {
+    m_res.files.push_back(path(name));
+    throw_if_cancelled("writing the outputs");
+  }
+
+  const Experiment& m_x;
+  std::filesystem::path m_out;
+  RunResult& m_res;
+};
+
+const char* solver_kind_name(SolverKind k) {
+  return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
+}
+
+nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
+  const Scene& scene = x.world.geometry();
+  nlohmann::ordered_json j;
+  j["sylva"] = {{"version", SYLVA_VERSION_STRING}, {"git", SYLVA_GIT_REVISION}};
+  j["experiment"] = {{"file", x.path.string()}, {"seed", x.seed}, {"text", x.source}};
+  j["scene"] = {{"patches", scene.patch_count()}, {"triangles", scene.triangles().size()}, {"discs", scene.discs().size()},
+                {"tile_m", {scene.tile().x0, scene.tile().x1, scene.tile().y0, scene.tile().y1}}, {"notes", x.scene_report.lines}};
+  nlohmann::ordered_json area;
+  for (std::size_t c = 0; c < scene.components().size(); ++c) area[scene.components()[c]] = scene.area_index(ComponentId(c));
+  j["scene"]["area_index"] = area;
+  j["solver"] = solver_kind_name(x.solver);
+  if (const SolverRun* p = res.photon()) {
+    const PhotonReport& r = *p->solution.photon;
+    j["photon"] = {{"photons", r.photons}, {"batches", r.batches}, {"stream", x.photon.stream},
+                   {"max_scatterings", x.photon.max_scatterings}, {"collisions", r.collisions},
+                   {"path_rays", r.path_rays}, {"visibility_rays", r.visibility_rays}, {"seconds", r.seconds}};
+  }
+  const RadiosityReport r = res.primary().solution.radiosity.value_or(RadiosityReport{});
+  if (res.primary().solution.radiosity)
+    j["radiosity"] = {{"rays_per_side", r.rays_per_side}, {"form_factor_rays", r.form_factor_rays},
+                      {"sun_rays", r.sun_rays}, {"iterations", r.iterations}, {"converged", r.converged},
+                      {"residual", r.residual}, {"form_factor_bytes", r.form_factor_bytes}};
+  j["sensor"] = {{"projection", x.sensor.projection == Projection::orthographic ? "orthographic" : "perspective"},
+                 {"rays_per_view", x.sensor.rays_per_view}, {"views", x.views.size()}};
+  j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors}, {"sunlit", r.seconds_sun},
+                   {"iteration", r.seconds_iteration}, {"brf", res.primary().seconds_brf}, {"total", res.seconds_total}};
+  j["threads"] = thread_count();
+  nlohmann::ordered_json files = nlohmann::json::array();
+  for (const auto& f : res.files) files.push_back(f.filename().string());
+  j["files"] = files;
+  return j;
+}
+
 }  // namespace
 
-void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& path) {
-  std::string s = "band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple\n";
-  for (std::size_t b = 0; b < x.bands.size(); ++b)
+const SolverRun* RunResult::photon() const {
+  for (const SolverRun& r : runs)
+    if (r.solution.photon) return &r;
+  return nullptr;
+}
+
+std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& x) {
+  std::vector<std::unique_ptr<Solver>> out;
+  if (x.solver != SolverKind::photon) out.push_back(std::make_unique<RadiositySolver>(x.radiosity));
+  if (x.solver != SolverKind::radiosity) out.push_back(std::make_unique<PhotonTracer>(x.photon));
+  return out;
+}
+
+SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
+  const auto t0 = Clock::now();
+  SolverRun run;
+  run.solution = solver.solve(scene, x.views);
+  if (!run.solution.brf_estimates.empty()) {
+    run.brf = run.solution.brf_estimates;
+    run.seconds_brf = since(t0);
+    return run;
+  }
+  const auto t1 = Clock::now();
+  run.brf = compute_brf(scene, run.solution, x.views, x.sensor);
+  run.seconds_brf = since(t1);
+  return run;
+}
+
+std::string brf_csv_header(const std::string& prefix) {
+  return prefix + "band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple\n";
+}
+
+std::string brf_csv_rows(const BandSet& bands, const std::vector<BrfView>& brf, const std::string& prefix) {
+  std::string s;
+  for (std::size_t b = 0; b < bands.size(); ++b)
     for (const BrfView& v : brf) {
       const BrfBand& r = v.bands[b];
-      fmt::format_to(std::back_inserter(s), "{},{:g},{:g},{:g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", x.bands[b].name,
-                     x.bands[b].centre_nm, v.view.vza_deg, v.view.vaa_deg, r.brf, r.standard_error, r.single_leaf,
-                     r.single_soil, r.multiple);
+      fmt::format_to(std::back_inserter(s), "{}{},{:g},{:g},{:g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", prefix,
+                     bands[b].name, bands[b].centre_nm, v.view.vza_deg, v.view.vaa_deg, r.brf, r.standard_error,
+                     r.single_canopy, r.single_ground, r.multiple_and_sky);
     }
-  write_text(path, s);
+  return s;
+}
+
+void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& path) {
+  write_text(path, brf_csv_header() + brf_csv_rows(x.bands, brf));
+}
+
+std::string energy_csv(const BandSet& bands, const EnergyBudget& e) {
+  std::string s = "band,wavelength_nm,incident_w,nominal_incident_w,albedo";
+  for (const auto& c : e.components) s += ",absorbed_" + c;
+  s += ",lost,unconverged,closure";
+  if (e.has_stderr()) {
+    s += ",albedo_stderr";
+    for (const auto& c : e.components) s += ",absorbed_" + c + "_stderr";
+  }
+  s += "\n";
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    fmt::format_to(std::back_inserter(s), "{},{:g},{:.9g},{:.9g},{:.7f}", bands[b].name, bands[b].centre_nm, e.incident[b],
+                   e.nominal_incident[b], e.albedo(b));
+    for (std::size_t c = 0; c < e.components.size(); ++c) fmt::format_to(std::back_inserter(s), ",{:.7f}", e.absorbed_fraction(c, b));
+    fmt::format_to(std::back_inserter(s), ",{:.3e},{:.3e},{:.3e}", e.lost[b] / e.incident[b], e.unconverged[b] / e.incident[b],
+                   e.closure(b) / e.incident[b]);
+    if (e.has_stderr()) {
+      fmt::format_to(std::back_inserter(s), ",{:.7f}", e.albedo_stderr[b]);
+      for (std::size_t c = 0; c < e.components.size(); ++c) fmt::format_to(std::back_inserter(s), ",{:.7f}", e.absorbed_stderr[c][b]);
+    }
+    s += "\n";
+  }
+  return s;
 }
 
 std::vector<std::string> planned_outputs(const Experiment& x) {
@@ -153,141 +319,21 @@ RunResult run_experiment(const Experiment& x, const RunOptions& o) {
   const auto t0 = Clock::now();
   prepare_folder(o.out, o.force);
   RunResult res;
-  const Scene& scene = x.scene;
-  const auto caster = make_experiment_caster(scene, x.scene_report, x.seed);
+  x.world.caster();  // the acceleration structure, built now so that its time counts as the scene's
   res.seconds_scene = since(t0);
+  for (const auto& solver : make_solvers(x)) res.runs.push_back(solve_and_sense(*solver, x, x.world));
 
-  const bool use_radiosity = x.solver != SolverKind::photon, use_photon = x.solver != SolverKind::radiosity;
-  RadiositySolver solver(scene, *caster, x.radiosity);
-  if (use_radiosity) {
-    res.radiosity = solver.solve(x.optics, x.light);
-    const auto t1 = Clock::now();
-    Progress progress("BRF", std::uint64_t(x.views.size()) * x.sensor.rays_per_view, "rays");
-    res.brf = compute_brf(scene, *caster, x.optics, res.radiosity, x.light, x.views, x.sensor, &progress);
-    res.seconds_brf = since(t1);
-  }
-  if (use_photon) {
-    Progress progress("photons", x.photon.traced(), "photons");
-    res.photon = trace_photons(scene, *caster, x.optics, x.light, x.views, x.photon, &progress);
-  }
-  if (!use_radiosity) {
-    res.brf = res.photon->brf;
-    res.seconds_brf = res.photon->seconds;
-    res.radiosity.bands = x.bands;
-    res.radiosity.energy = res.photon->energy;
-    res.radiosity.residual.assign(x.bands.size(), 0.0);
-  }
-
-  const auto& out = o.out;
-  // An interruption while the outputs are written stops between two files: those written are complete.
-  auto wrote = [&](const std::filesystem::path& p) {
-    res.files.push_back(p);
-    throw_if_cancelled("writing the outputs");
-  };
-  write_brf_csv(x, res.brf, out / "brf.csv");
-  wrote(out / "brf.csv");
-  if (use_radiosity) {
-    write_text(out / "fractions.csv", fractions_csv(res.brf));
-    wrote(out / "fractions.csv");
-    write_text(out / "energy.csv", energy_csv(x, res.radiosity.energy));
-    wrote(out / "energy.csv");
-    write_patch_csv(scene, x.optics, res.radiosity, out / "patches.csv");
-    wrote(out / "patches.csv");
-    write_patch_ply(scene, x.optics, res.radiosity, out / "scene.ply");
-    wrote(out / "scene.ply");
-  } else {
-    write_text(out / "energy.csv", energy_csv(x, res.photon->energy, &*res.photon));
-    wrote(out / "energy.csv");
-    write_patch_csv(scene, x.optics, *res.photon, out / "patches.csv");
-    wrote(out / "patches.csv");
-    write_patch_ply(scene, x.optics, *res.photon, out / "scene.ply");
-    wrote(out / "scene.ply");
-  }
+  OutputWriter out(x, o, res);
+  out.tables(res.primary(), "", true);
   if (x.solver == SolverKind::both) {
-    write_brf_csv(x, res.photon->brf, out / "brf_photon.csv");
-    wrote(out / "brf_photon.csv");
-    write_text(out / "energy_photon.csv", energy_csv(x, res.photon->energy, &*res.photon));
-    wrote(out / "energy_photon.csv");
-    write_patch_csv(scene, x.optics, *res.photon, out / "patches_photon.csv");
-    wrote(out / "patches_photon.csv");
-    const auto rows = compare_solvers(res.brf, res.photon->brf);
-    write_text(out / "compare.csv", comparison_csv(x.bands, rows));
-    wrote(out / "compare.csv");
-    if (x.view_layout == ViewLayout::plane) {
-      write_compare_plot(x, rows, out / "compare.png");
-      wrote(out / "compare.png");
-    }
+    out.tables(*res.photon(), "_photon", false);
+    out.comparison(res.primary(), *res.photon());
   }
-  if (x.view_layout == ViewLayout::plane) {
-    write_brf_plot(x, res.brf, out);
-    wrote(out / "brf.png");
-    wrote(out / "brf.svg");
-  } else {
-    // A hemispherical grid: one polar map per band.
-    for (std::size_t b = 0; b < x.bands.size(); ++b) {
-      PolarSpec p;
-      p.title = fmt::format("{}: {} {:g} nm, sun zenith {:g}, azimuth {:g}", x.name, x.bands[b].name, x.bands[b].centre_nm,
-                            x.light.sun_zenith_deg, x.light.sun_azimuth_deg);
-      p.value_label = x.light.diffuse_fraction > 0 ? "HDRF" : "BRF";
-      for (const BrfView& v : res.brf) {
-        p.zenith.push_back(v.view.zenith_deg());
-        p.azimuth.push_back(v.view.vaa_deg);
-        p.value.push_back(v.bands[b].brf);
-      }
-      p.zenith_step = x.grid_zenith_step;
-      p.azimuth_step = x.grid_azimuth_step;
-      p.marker = std::pair{x.light.sun_zenith_deg, x.light.sun_azimuth_deg};
-      const auto path = out / fmt::format("brf_polar_{}.png", x.bands[b].name);
-      write_polar_plot(p, path);
-      wrote(path);
-    }
-  }
-  if (!x.images.empty()) {
-    const RadianceEvaluator eval(scene, *caster, x.optics, res.radiosity, x.light);
-    const double z_top = scene.bounds().hi.z + 1.0;
-    for (std::size_t i = 0; i < x.images.size(); ++i) {
-      const ImageSpec& im = x.images[i];
-      const RadianceImage img = render_radiance(eval, scene.tile(), z_top, im.view, im.width, im.height);
-      const auto path = out / fmt::format("image_{}_{}.png", i, im.band);
-      if (im.band == "rgb")
-        write_true_colour_png(img, *x.bands.find("red"), *x.bands.find("green"), *x.bands.find("blue"), path);
-      else
-        write_false_colour_png(img, *x.bands.find(im.band), path);
-      wrote(path);
-    }
-  }
+  out.plots(res.primary().brf);
+  out.images(res.primary().solution);
   res.seconds_total = since(t0);
-
-  nlohmann::ordered_json j;
-  j["sylva"] = {{"version", SYLVA_VERSION_STRING}, {"git", SYLVA_GIT_REVISION}};
-  j["experiment"] = {{"file", x.path.string()}, {"seed", x.seed}, {"text", x.source}};
-  j["scene"] = {{"patches", scene.patch_count()}, {"triangles", scene.triangles().size()}, {"discs", scene.discs().size()},
-                {"tile_m", {scene.tile().x0, scene.tile().x1, scene.tile().y0, scene.tile().y1}}, {"notes", x.scene_report.lines}};
-  nlohmann::ordered_json area;
-  for (std::size_t c = 0; c < scene.components().size(); ++c) area[scene.components()[c]] = scene.area_index(ComponentId(c));
-  j["scene"]["area_index"] = area;
-  const RadiositySolution& r = res.radiosity;
-  j["solver"] = x.solver == SolverKind::radiosity ? "radiosity" : (x.solver == SolverKind::photon ? "photon" : "both");
-  if (res.photon) {
-    const PhotonSolution& p = *res.photon;
-    j["photon"] = {{"photons", p.photons}, {"batches", p.batches}, {"stream", x.photon.stream},
-                   {"max_scatterings", x.photon.max_scatterings}, {"collisions", p.collisions},
-                   {"path_rays", p.path_rays}, {"visibility_rays", p.visibility_rays}, {"seconds", p.seconds}};
-  }
-  if (use_radiosity)
-    j["radiosity"] = {{"rays_per_side", solver.form_factors()->rays_per_side()}, {"form_factor_rays", r.form_factor_rays},
-                      {"sun_rays", r.sun_rays}, {"iterations", r.iterations}, {"converged", r.converged},
-                      {"residual", r.residual}, {"form_factor_bytes", r.form_factor_bytes}};
-  j["sensor"] = {{"projection", x.sensor.projection == Projection::orthographic ? "orthographic" : "perspective"},
-                 {"rays_per_view", x.sensor.rays_per_view}, {"views", x.views.size()}};
-  j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors}, {"sunlit", r.seconds_sun},
-                   {"iteration", r.seconds_iteration}, {"brf", res.seconds_brf}, {"total", res.seconds_total}};
-  j["threads"] = thread_count();
-  nlohmann::ordered_json files = nlohmann::json::array();
-  for (const auto& f : res.files) files.push_back(f.filename().string());
-  j["files"] = files;
-  write_text(out / "run.json", j.dump(2) + "\n");
-  res.files.push_back(out / "run.json");
+  write_text(o.out / "run.json", run_json(x, res).dump(2) + "\n");
+  res.files.push_back(o.out / "run.json");
   return res;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Running an experiment: scene -> radiosity -> BRF sensor -> tables, plots and pictures.
+// Running an experiment: scene -> solver(s) -> BRF -> tables, plots and pictures.
 //
 // Output folder (docs/experiment.md): brf.csv, fractions.csv, energy.csv, patches.csv, scene.ply (with
 // per-patch results), brf.png and brf.svg, image_<n>_<band>.png, and run.json (inputs, version, seed,
@@ -9,10 +9,11 @@
 // patches_photon.csv, compare.csv and compare.png (docs/photon.md).
 
 #include <filesystem>
-#include <optional>
+#include <memory>
 #include <vector>
 
 #include <sylva/experiment/experiment.hpp>
+#include <sylva/radiative/solver.hpp>
 
 namespace sylva {
 
@@ -21,14 +22,32 @@ struct RunOptions {
   bool force = false;  // write into an existing, non-empty folder
 };
 
-struct RunResult {
-  // With `solver: photon` only its budget (the photons') and zero residuals are set, for callers that print it.
-  RadiositySolution radiosity;
-  std::optional<PhotonSolution> photon;  // solver photon or both
-  std::vector<BrfView> brf;              // of the radiosity solver, or of the photons with `solver: photon`
-  double seconds_total = 0, seconds_scene = 0, seconds_brf = 0;
-  std::vector<std::filesystem::path> files;  // written
+// One solver's part of a run.
+struct SolverRun {
+  RadiativeSolution solution;
+  std::vector<BrfView> brf;  // the BRF sensor's from the solution, or the solver's own estimates (photons)
+  double seconds_brf = 0;    // of the BRF sensor; for photons, of the whole tracing
 };
+
+struct RunResult {
+  // In the order they ran: the primary solver (radiosity, or photon tracing alone) first, then the
+  // photons of `solver: both`.
+  std::vector<SolverRun> runs;
+  double seconds_total = 0, seconds_scene = 0;
+  std::vector<std::filesystem::path> files;  // written
+
+  // Whose tables are brf.csv, energy.csv and patches.csv.
+  const SolverRun& primary() const { return runs.front(); }
+  // The photon tracer's run, if one ran (null otherwise).
+  const SolverRun* photon() const;
+};
+
+// The solvers an experiment asks for (`solver:`), primary first.
+std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& experiment);
+
+// Solves the experiment's scene with `solver` and takes the BRF toward its views: the solver's own
+// estimates when it makes them, else the BRF sensor's over the solution's radiance field.
+SolverRun solve_and_sense(Solver& solver, const Experiment& experiment, const RadiativeScene& scene);
 
 // Throws InputError if the folder exists and is not empty without `force`, LimitError before anything
 // is done if the run's memory estimate (experiment/estimate.hpp) exceeds the limit, and Cancelled when
@@ -38,7 +57,16 @@ RunResult run_experiment(const Experiment& experiment, const RunOptions& options
 // The names of the files run_experiment writes in its folder, in the order it writes them.
 std::vector<std::string> planned_outputs(const Experiment& experiment);
 
-// The BRF table of a run: band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple.
+// The BRF table of a run: band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple
+// (single_leaf holds the single scattering of everything that is not ground: leaves, bark, crown facets;
+// multiple holds sky light scattered once too: radiative/brf_view.hpp). A sweep starts the header and every
+// row with its swept keys and values (`prefix`, ending in a comma).
+std::string brf_csv_header(const std::string& prefix = "");
+std::string brf_csv_rows(const BandSet& bands, const std::vector<BrfView>& brf, const std::string& prefix = "");
 void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& path);
+
+// The energy table of a run: band,wavelength_nm,incident_w,nominal_incident_w,albedo,absorbed_<component>...,
+// lost,unconverged,closure, and with a Monte Carlo budget albedo_stderr and absorbed_<component>_stderr.
+std::string energy_csv(const BandSet& bands, const EnergyBudget& energy);
 
 }  // namespace sylva

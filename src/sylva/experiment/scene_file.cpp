@@ -285,7 +285,7 @@ Scene load_scene_file(const std::filesystem::path& file, SceneReport* report) {
     // A whole experiment: read (and check) all of it, keep its scene.
     Experiment x = load_experiment(file);
     if (report) *report = x.scene_report;
-    return std::move(x.scene);
+    return x.world.geometry();
   }
   Scene s = build_scene(top.map("scene"), report);
   top.finish();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -11,7 +12,6 @@
 
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/experiment/estimate.hpp>
-#include <sylva/experiment/crowns_file.hpp>
 #include <sylva/version_info.hpp>
 
 namespace sylva {
@@ -76,6 +76,24 @@ void set_path(YAML::Node root, const std::string& path, const std::string& value
   n[parts.back()] = YAML::Load(value);
 }
 
+// What the scene depends on: its section and the seed (porous trials), and for crowns labelled by the
+// paper's scheme the sun too.
+std::string scene_key_of(const YAML::Node& root, const Experiment& x) {
+  std::string key = YAML::Dump(root["scene"]) + "\n" + std::to_string(x.seed);
+  const CrownSet* crowns = x.world.crowns();
+  if (crowns && crowns->scheme == CrownScheme::paper) key += "\n" + YAML::Dump(root["sun"]);
+  return key;
+}
+
+// The next combination (the last axis varies fastest); false after the last.
+bool next_combination(const std::vector<SweepAxis>& axes, std::vector<std::size_t>& at) {
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    if (++at[a] < axes[a].values.size()) return true;
+    at[a] = 0;
+  }
+  return false;
+}
+
 std::string csv_prefix(const std::vector<SweepAxis>& axes, const std::vector<std::size_t>& at) {
   std::string s;
   for (std::size_t a = 0; a < axes.size(); ++a) s += axes[a].values[at[a]] + ",";
@@ -101,74 +119,60 @@ SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
 
   std::string header;
   for (const SweepAxis& a : axes) header += a.key + ",";
-  std::string brf_csv = header + "band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple\n";
-  std::string energy_csv;
+  std::string brf_table = brf_csv_header(header);
+  std::string energy_table;
 
   SweepResult res;
   std::vector<std::size_t> at(axes.size(), 0);
-  // The current scene and what depends on it, reused while the scene section is unchanged.
-  std::unique_ptr<Experiment> scene_owner;
-  std::unique_ptr<RayCaster> caster;
-  std::unique_ptr<RadiositySolver> solver;
-  std::string scene_key;
+  // The scene and the primary solver (with its geometry-only work), kept while what they depend on is
+  // unchanged: the scene section and the seed for the scene, and the solver sections for the solver.
+  std::optional<RadiativeScene> geometry;
+  std::unique_ptr<Solver> solver;
+  std::string scene_key, solver_key;
   nlohmann::ordered_json runs = nlohmann::json::array();
   while (true) {
     YAML::Node root = YAML::Clone(top.node());
     root.remove("sweep");
     for (std::size_t a = 0; a < axes.size(); ++a) set_path(root, axes[a].key, axes[a].values[at[a]]);
-    Experiment parsed = parse_experiment(root, text, file.string());
-    parsed.path = file;
-    parsed.name = file.stem().string();
-    const std::string key = YAML::Dump(root["scene"]);
-    const Experiment* current = &parsed;
-    if (!solver || key != scene_key) {
-      scene_owner = std::make_unique<Experiment>(std::move(parsed));
-      current = scene_owner.get();
-      caster = make_experiment_caster(scene_owner->scene, scene_owner->scene_report, scene_owner->seed);
-      solver = std::make_unique<RadiositySolver>(scene_owner->scene, *caster, scene_owner->radiosity);
+    Experiment x = parse_experiment(root, text, file.string());
+    x.path = file;
+    x.name = file.stem().string();
+    const std::string key = scene_key_of(root, x);
+    if (!geometry || key != scene_key) {
+      geometry = x.world;
       scene_key = key;
       ++res.scenes_built;
     }
-    const Experiment& x = *current;
-    const Scene& scene = scene_owner->scene;
+    const std::string skey = YAML::Dump(root["solver"]) + YAML::Dump(root["radiosity"]) + YAML::Dump(root["photon"]);
+    if (!solver || skey != solver_key) {
+      solver = std::move(make_solvers(x).front());
+      solver_key = skey;
+    }
     check_run_memory(x);  // each combination's estimate, before its work
-    const RadiositySolution r = solver->solve(x.optics, x.light);
-    const auto brf = compute_brf(scene, *caster, x.optics, r, x.light, x.views, x.sensor);
+    const SolverRun r = solve_and_sense(*solver, x, geometry->with_sources(x.world.optics(), x.world.light()));
     const std::string prefix = csv_prefix(axes, at);
-    for (std::size_t b = 0; b < x.bands.size(); ++b)
-      for (const BrfView& v : brf) {
-        const BrfBand& q = v.bands[b];
-        brf_csv += prefix + fmt::format("{},{:g},{:g},{:g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", x.bands[b].name,
-                                        x.bands[b].centre_nm, v.view.vza_deg, v.view.vaa_deg, q.brf, q.standard_error,
-                                        q.single_leaf, q.single_soil, q.multiple);
-      }
-    if (energy_csv.empty()) {
-      energy_csv = header + "band,wavelength_nm,albedo";
-      for (const auto& c : r.energy.components) energy_csv += ",absorbed_" + c;
-      energy_csv += "\n";
+    brf_table += brf_csv_rows(x.bands, r.brf, prefix);
+    const EnergyBudget& e = r.solution.energy;
+    if (energy_table.empty()) {
+      energy_table = header + "band,wavelength_nm,albedo";
+      for (const auto& c : e.components) energy_table += ",absorbed_" + c;
+      energy_table += "\n";
     }
     for (std::size_t b = 0; b < x.bands.size(); ++b) {
-      energy_csv += prefix + fmt::format("{},{:g},{:.7f}", x.bands[b].name, x.bands[b].centre_nm, r.energy.albedo(b));
-      for (std::size_t c = 0; c < r.energy.components.size(); ++c) energy_csv += fmt::format(",{:.7f}", r.energy.absorbed_fraction(c, b));
-      energy_csv += "\n";
+      energy_table += prefix + fmt::format("{},{:g},{:.7f}", x.bands[b].name, x.bands[b].centre_nm, e.albedo(b));
+      for (std::size_t c = 0; c < e.components.size(); ++c) energy_table += fmt::format(",{:.7f}", e.absorbed_fraction(c, b));
+      energy_table += "\n";
     }
     nlohmann::ordered_json run;
     for (std::size_t a = 0; a < axes.size(); ++a) run[axes[a].key] = axes[a].values[at[a]];
-    run["iterations"] = r.iterations;
-    run["converged"] = r.converged;
+    if (r.solution.radiosity) {
+      run["iterations"] = r.solution.radiosity->iterations;
+      run["converged"] = r.solution.radiosity->converged;
+    }
     run["scene"] = res.scenes_built;
     runs.push_back(run);
     ++res.runs;
-    // Next combination: the last axis varies fastest.
-    bool done = true;
-    for (std::size_t a = axes.size(); a-- > 0;) {
-      if (++at[a] < axes[a].values.size()) {
-        done = false;
-        break;
-      }
-      at[a] = 0;
-    }
-    if (done) break;
+    if (!next_combination(axes, at)) break;
   }
   auto write = [&](const std::string& name, const std::string& content) {
     AtomicFile f(o.out / name);
@@ -176,8 +180,8 @@ SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
     f.commit();
     res.files.push_back(o.out / name);
   };
-  write("brf.csv", brf_csv);
-  write("energy.csv", energy_csv);
+  write("brf.csv", brf_table);
+  write("energy.csv", energy_table);
   res.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
   nlohmann::ordered_json j;
   j["sylva"] = {{"version", SYLVA_VERSION_STRING}, {"git", SYLVA_GIT_REVISION}};

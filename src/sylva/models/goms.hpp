@@ -15,7 +15,7 @@
 // Equation numbers ("LS92 eq. n") are LS92's as the GORT implementation cites them (docs/goms.md, Sources);
 // the paper's own text was not at hand to confirm them.
 //
-// Directions follow docs/conventions: unit vectors pointing away from the scene toward the sun or the
+// Directions follow docs/physics.md: unit vectors pointing away from the scene toward the sun or the
 // sensor, frame x east, y north, z up; relative azimuth 0 is backscatter (the hotspot side).
 
 #include <span>

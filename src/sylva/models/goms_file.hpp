@@ -8,7 +8,7 @@
 #include <vector>
 
 #include <sylva/models/goms.hpp>
-#include <sylva/sensors/view.hpp>
+#include <sylva/radiative/view.hpp>
 
 namespace sylva {
 
@@ -18,7 +18,7 @@ struct GomsBand {
   GomsSignatures signatures;
 };
 
-// A view sweep in one plane (sensors/view.hpp: signed view zeniths, vza > 0 at the plane's azimuth).
+// A view sweep in one plane (radiative/view.hpp: signed view zeniths, vza > 0 at the plane's azimuth).
 struct GomsSweep {
   double sun_zenith_deg = 45, sun_azimuth_deg = 180;  // degrees, azimuth clockwise from north
   double plane_azimuth_deg = 180;                     // degrees

@@ -4,7 +4,7 @@
 
 #include <string>
 #include <sylva/core/spectral.hpp>
-#include <sylva/sensors/brf.hpp>
+#include <sylva/radiative/brf_view.hpp>
 #include <vector>
 
 namespace sylva {

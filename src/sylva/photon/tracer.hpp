@@ -1,6 +1,6 @@
 #pragma once
 // Forward Monte Carlo photon tracing of a scene: the independent check of the radiosity solver
-// (docs/photon.md). It shares only the scene, its optics and the ray caster with radiosity/.
+// (docs/photon.md). It shares only the radiative scene (geometry, optics, light, caster) with radiosity/.
 //
 // Photons enter through the top of the periodic tile, uniformly over its whole area: from the sun along
 // -sun, and, with a diffuse sky, from an isotropic sky (cosine-weighted downward directions). At a patch
@@ -21,26 +21,23 @@
 //   dBRF_b = W w_b chi_b |n . v| / mu_v,
 // W the photon's share of the incident flux E_h A, chi_b = rho_b^s when v is on side s, else tau_b^s,
 // mu_v = cos(view zenith) (derivation in docs/photon.md). Single scattering is the first collision of a sun
-// photon, split into leaf and soil (one-sided components) as the radiosity BRF is.
+// photon, split into canopy and ground (one-sided components) as the radiosity BRF is.
 //
-// A photon the caster returns to the side it left (ray.hpp, is_return: a porous crown facet) has not
-// interacted: it is emitted again from the same point and side, with the local estimates of that
-// emission (chi = 1, counted as multiple scattering), and no absorption.
+// A photon the caster returns to the side it left (HitKind::returned: a porous crown facet) has not
+// interacted: it is emitted again from the same point and side (raycast/emission.hpp), with the local
+// estimates of that emission (chi = 1, counted as multiple scattering), and no absorption.
+//
+// The solution's per-side fields are estimates too: the irradiance from the flux of every arrival, the
+// direct irradiance from the sun photons' first arrivals, the exitances from both by the patch optics.
 //
 // Standard errors: photons are traced in batches of `photons_per_batch`, each a complete, independent
 // estimate with its own random stream Rng::for_task(seed, batch); the error is the spread of the batch
 // means. Batches are the parallel tasks, so results do not depend on the number of threads.
 
 #include <cstdint>
-#include <sylva/core/progress.hpp>
-#include <sylva/radiosity/illumination.hpp>
-#include <sylva/radiosity/solver.hpp>
-#include <sylva/raycast/ray_caster.hpp>
-#include <sylva/scene/optics.hpp>
-#include <sylva/scene/scene.hpp>
-#include <sylva/sensors/brf.hpp>
-#include <sylva/sensors/view.hpp>
-#include <vector>
+#include <span>
+
+#include <sylva/radiative/solver.hpp>
 
 namespace sylva {
 
@@ -53,44 +50,29 @@ struct PhotonOptions {
 
   std::uint64_t batches() const;  // photons / photons_per_batch, rounded up, at least 2
   std::uint64_t traced() const { return batches() * std::uint64_t(photons_per_batch); }  // photons traced
+  // Throws InputError naming the value when one is out of range.
+  void validate() const;
 };
 
-struct PhotonSolution {
-  BandSet bands;
-  std::size_t patch_count = 0;
-  // Orthographic BRF over the whole tile per view (with a diffuse sky, the HDRF). fractions is not
-  // estimated (zero): it describes what a view ray sees, which photons do not trace.
-  std::vector<BrfView> brf;
-  // The same budget as the radiosity solver's, in W over the tile: incident = what reaches a patch from the
-  // sources (photons whose first flight ends on a patch), reflected = to the sky, lost = through the bottom
-  // after a collision, unconverged = weight of paths cut at max_scatterings. Each term is a Monte Carlo
-  // estimate, so closure() is zero only within its noise (the roulette conserves energy on average).
-  EnergyBudget energy;
-  std::vector<double> albedo_stderr;                 // per band, of energy.albedo(b)
-  std::vector<std::vector<double>> absorbed_stderr;  // [component][band], of energy.absorbed_fraction(c, b)
-  // Per side and band, index (2 * patch + side) * bands + band, W/m^2: irradiance on the side (all orders).
-  std::vector<double> irradiance;
-  std::vector<float> sunlit;  // per patch: direct sun flux / (E_sun |n . sun| area), an estimate of its sunlit fraction
+// Traces the photons and evaluates the local estimates toward `views` (may be empty: energy only); the
+// solution's brf_estimates hold them, with standard errors; its energy budget has standard errors too
+// (budget terms as the radiosity solver's, each a Monte Carlo estimate, so closure() is zero within its
+// noise only: the roulette conserves energy on average). Shows progress. Throws InputError on invalid
+// options or a scene without patches or bands.
+RadiativeSolution trace_photons(const RadiativeScene& scene, std::span<const ViewDirection> views,
+                                const PhotonOptions& options);
 
-  std::uint64_t photons = 0, batches = 0;
-  std::uint64_t collisions = 0;       // scattering events (patch hits) of all paths
-  std::uint64_t path_rays = 0;        // closest-hit rays: the photons' flights
-  std::uint64_t visibility_rays = 0;  // occlusion rays of the local estimates
-  double seconds = 0;
-
-  std::size_t at(PatchId p, Side s, std::size_t band) const {
-    return (2 * std::size_t(p) + (s == Side::back ? 1 : 0)) * bands.size() + band;
+class PhotonTracer final : public Solver {
+ public:
+  explicit PhotonTracer(PhotonOptions options);  // throws InputError for invalid options
+  const char* name() const override { return "photon"; }
+  RadiativeSolution solve(const RadiativeScene& scene, std::span<const ViewDirection> views = {}) override {
+    return trace_photons(scene, views, m_options);
   }
-  double H(PatchId p, Side s, std::size_t b) const { return irradiance[at(p, s, b)]; }
-  // Absorbed flux of a patch, W, both sides.
-  double absorbed(const Scene& scene, const std::vector<const ComponentOptics*>& optics, PatchId p,
-                  std::size_t b) const;
-};
+  const PhotonOptions& options() const { return m_options; }
 
-// Traces the photons and evaluates the local estimates toward `views` (may be empty: energy only).
-// Throws InputError on invalid options, illumination or optics.
-PhotonSolution trace_photons(const Scene& scene, const RayCaster& caster, const OpticalTable& optics,
-                             const Illumination& light, const std::vector<ViewDirection>& views,
-                             const PhotonOptions& options, Progress* progress = nullptr);
+ private:
+  PhotonOptions m_options;
+};
 
 }  // namespace sylva

@@ -7,11 +7,11 @@ add_custom_command(OUTPUT ${grammar_header}
   COMMENT "Embedding the plant grammars" VERBATIM)
 
 add_library(sylva_plants
-  lad.cpp
   structure.cpp
   plant_model.cpp
   placement.cpp
+  to_crowns.cpp
   ${grammar_header}
 )
-target_link_libraries(sylva_plants PUBLIC sylva::scene sylva::lsystem PRIVATE sylva_warnings)
+target_link_libraries(sylva_plants PUBLIC sylva::scene sylva::lsystem sylva::crowns PRIVATE sylva_warnings)
 add_library(sylva::plants ALIAS sylva_plants)

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include <sylva/plants/lad.hpp>
+#include <sylva/scene/lad.hpp>
 #include <sylva/scene/scene.hpp>
 
 namespace sylva {

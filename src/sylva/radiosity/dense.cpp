@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <chrono>
 #include <limits>
 
 #include <fmt/format.h>
@@ -15,13 +14,13 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/resources.hpp>
-#include <sylva/radiosity/patch_terms.hpp>
+#include <sylva/radiosity/setup.hpp>
 
 namespace sylva {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using radiosity_detail::Clock;
+using radiosity_detail::seconds_since;
 
 std::uint64_t saturate(double bytes) {
   return bytes >= double(std::numeric_limits<std::uint64_t>::max()) ? std::numeric_limits<std::uint64_t>::max()
@@ -71,14 +70,9 @@ void check_dense_memory(std::size_t patches, int rays_per_side) {
       fmt::format("dense view-factor matrix of {} patches ({} x {} sides, float)", patches, 2 * patches, 2 * patches));
 }
 
-DenseRadiositySolver::DenseRadiositySolver(const Scene& scene, const RayCaster& caster, RadiosityOptions options,
-                                           DenseIteration iteration)
-    : m_scene(scene), m_caster(caster), m_options(options), m_iteration(iteration) {
-  if (!(options.tolerance > 0 && options.tolerance < 1))
-    throw InputError(fmt::format("radiosity tolerance {} is outside (0, 1)", options.tolerance));
-  if (options.max_iterations < 1)
-    throw InputError(fmt::format("max iterations {} is not positive", options.max_iterations));
-  check_dense_memory(scene.patch_count(), options.form_factors.rays_per_side);
+DenseRadiositySolver::DenseRadiositySolver(RadiosityOptions options, DenseIteration iteration)
+    : m_options(options), m_iteration(iteration), m_cache(std::make_unique<radiosity_detail::GeometryCache>()) {
+  m_options.validate();
 }
 
 DenseRadiositySolver::~DenseRadiositySolver() = default;
@@ -87,15 +81,30 @@ void DenseRadiositySolver::Unmap::operator()(float* p) const {
   if (p) munmap(p, bytes);
 }
 
-void DenseRadiositySolver::build_matrix(const std::vector<std::uint8_t>& emits) {
-  const std::size_t n = m_scene.patch_count(), sides = 2 * n;
+namespace {
+
+// A mapped, zeroed float matrix of `bytes`: a failure is a LimitError, not an OOM kill, and huge pages cut
+// the cost of the page faults of the first touch, which on a virtual machine is most of the fill's time.
+float* map_matrix(std::size_t bytes, std::size_t patches) {
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED)
+    throw LimitError(fmt::format("dense view-factor matrix of {} patches: mapping {} failed: {}", patches,
+                                 format_bytes(bytes), std::strerror(errno)));
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice only; without it the fill is slower, not wrong
+  return static_cast<float*>(p);
+}
+
+}  // namespace
+
+void DenseRadiositySolver::build_matrix(const RadiativeScene& scene, const std::vector<std::uint8_t>& emits) {
+  const std::size_t n = scene.geometry().patch_count(), sides = 2 * n;
   const auto t0 = Clock::now();
   m_matrix.reset();
   Progress cast("form factors", std::uint64_t(sides) * m_options.form_factors.rays_per_side, "rays");
-  const FormFactors ff = FormFactors::build(m_scene, m_caster, m_options.form_factors, emits, &cast);
+  const FormFactors ff = FormFactors::build(scene, m_options.form_factors, emits, &cast);
   cast.finish();
   const auto t1 = Clock::now();
-  // Rays a caster returns to the side they left (porous crown facets) are emitted again by the hit-list
+  // Rays the caster returns to the side they left (porous crown facets) are emitted again by the hit-list
   // solver; the matrix has no term for them yet, so such scenes are refused rather than solved wrongly.
   for (std::size_t s = 0; s < sides; ++s)
     if (ff.returned_hits(std::uint32_t(s)) > 0)
@@ -107,18 +116,10 @@ void DenseRadiositySolver::build_matrix(const std::vector<std::uint8_t>& emits) 
   // Checked again here, now that the hit lists are held: the matrix alone must still fit.
   check_memory(dense_matrix_bytes(n),
                fmt::format("dense view-factor matrix of {} patches ({} x {} sides, float)", n, sides, sides));
-  // Mapped rather than new'd: a failure is a LimitError, not an OOM kill, and huge pages cut the cost of the
-  // page faults of the first touch, which on a virtual machine is most of the fill's time.
   const std::size_t bytes = sides * sides * sizeof(float);
-  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (p == MAP_FAILED)
-    throw LimitError(fmt::format("dense view-factor matrix of {} patches: mapping {} failed: {}", n,
-                                 format_bytes(bytes), std::strerror(errno)));
-  madvise(p, bytes, MADV_HUGEPAGE);  // advice only; without it the fill is slower, not wrong
-  m_matrix = std::unique_ptr<float[], Unmap>(static_cast<float*>(p), Unmap{bytes});
+  m_matrix = std::unique_ptr<float[], Unmap>(map_matrix(bytes, n), Unmap{bytes});
   m_sides = sides;
-  std::vector<double> area(n);
-  for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
+  const std::vector<double> area = radiosity_detail::patch_areas(scene.geometry());
   // Row j of G from side j's incoming list; its sources are sorted, so each run of one source is one entry,
   // computed in double and rounded once. Every row is written, zeros included, though the mapping starts
   // zeroed: pages never touched would all map the kernel's one zero page and make the matrix sparse in disguise.
@@ -147,159 +148,152 @@ void DenseRadiositySolver::build_matrix(const std::vector<std::uint8_t>& emits) 
     m_lost_share[s] = double(ff.lost_hits(std::uint32_t(s))) / k;
   }
   m_ff_rays = ff.total_rays();
-  m_emits = emits;
+  m_rays_per_side = ff.rays_per_side();
   m_seconds_fill = seconds_since(t1);
   m_seconds_ff = seconds_since(t0);
 }
 
-RadiositySolution DenseRadiositySolver::solve(const OpticalTable& table, const Illumination& light) {
-  const BandSet& bands = table.bands();
-  light.validate(bands);
-  const auto optics = table.resolve(m_scene);
-  const std::size_t n = m_scene.patch_count(), nb = bands.size(), sides = 2 * n;
-  if (n == 0) throw InputError("the scene has no patches");
-  if (nb == 0) throw InputError("no bands to solve");
+namespace {
 
-  std::vector<std::uint8_t> emits(sides, 1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (optics[m_scene.patch(PatchId(i)).component]->one_sided) emits[2 * i + 1] = 0;
-  if (!m_matrix || emits != m_emits) build_matrix(emits);
-  const Vec3 sun = light.sun_direction();
-  if (!m_sun || length(*m_sun - sun) > 1e-12) {
-    const auto t0 = Clock::now();
-    Progress progress("sunlit fractions", std::uint64_t(n) * m_options.sun_samples, "rays");
-    m_direct =
-        compute_direct_sun(m_scene, m_caster, sun, m_options.sun_samples, m_options.form_factors.seed, &progress);
-    m_sun = sun;
-    m_seconds_sun = seconds_since(t0);
+// The dense iteration over one matrix: b the exitances per side and band, bt the same by band ([band][side],
+// the vector every row is dotted with), h = h0 + G b.
+class DenseIterationState {
+ public:
+  DenseIterationState(const float* g, std::size_t sides, const PatchOptics& optics, const std::vector<double>& area,
+                      std::vector<double> h0)
+      : m_g(g), m_sides(sides), m_n(sides / 2), m_nb(optics.bands), m_optics(optics), m_area(area), m_h0(std::move(h0)),
+        m_b(sides * m_nb, 0.0), m_b_prev(sides * m_nb, 0.0), m_bt(m_nb * sides, 0.0), m_h(m_h0), m_change(m_nb),
+        m_total(m_nb) {}
+
+  // One Jacobi step over all sides: h = h0 + G b (b as in bt), then b = S h; b_prev keeps the old b.
+  void jacobi_step() {
+    parallel_for_chunks(m_n, 32, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t i = begin; i < end; ++i) gather_patch(i);
+    });
+    m_b_prev.swap(m_b);
+    for (std::size_t i = 0; i < m_n; ++i) m_optics.scatter(i, m_h.data(), m_b.data());
+    for (std::size_t s = 0; s < m_sides; ++s)
+      for (std::size_t k = 0; k < m_nb; ++k) m_bt[k * m_sides + s] = m_b[s * m_nb + k];
   }
-  const radiosity_detail::PatchOptics so = radiosity_detail::patch_optics(m_scene, optics, nb);
 
-  RadiositySolution sol;
-  sol.bands = bands;
-  sol.patch_count = n;
-  sol.direct = m_direct;
-  sol.form_factor_rays = m_ff_rays;
-  sol.sun_rays = m_direct.rays;
-  sol.seconds_form_factors = m_seconds_ff;
-  sol.seconds_sun = m_seconds_sun;
-  sol.form_factor_bytes = matrix_bytes();
+  // Gauss-Seidel: each patch from the newest exitances; bt is updated as the sweep goes.
+  void gauss_seidel_step() {
+    m_b_prev = m_b;
+    for (std::size_t i = 0; i < m_n; ++i) {
+      if ((i & 1023) == 0) throw_if_cancelled("dense radiosity");
+      gather_patch(i);
+      m_optics.scatter(i, m_h.data(), m_b.data());
+      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
+        for (std::size_t k = 0; k < m_nb; ++k) m_bt[k * m_sides + s] = m_b[s * m_nb + k];
+    }
+  }
+
+  // The area-weighted change of exitance over the last step and the total, per band; true when the change
+  // relative to the total is below the tolerance in every band.
+  bool converged(double tolerance, std::vector<double>& residual) {
+    std::fill(m_change.begin(), m_change.end(), 0.0);
+    std::fill(m_total.begin(), m_total.end(), 0.0);
+    for (std::size_t s = 0; s < m_sides; ++s)
+      for (std::size_t k = 0; k < m_nb; ++k) {
+        m_change[k] += m_area[s / 2] * (m_b[s * m_nb + k] - m_b_prev[s * m_nb + k]);
+        m_total[k] += m_area[s / 2] * m_b[s * m_nb + k];
+      }
+    bool done = true;
+    for (std::size_t k = 0; k < m_nb; ++k) {
+      residual[k] = m_total[k] > 0 ? m_change[k] / m_total[k] : 0.0;
+      done = done && residual[k] < tolerance;
+    }
+    return done;
+  }
+
+  // b_prev is what was propagated (to the sides, the sky and the bottom); b - b_prev was emitted in the last
+  // step and not followed further.
+  void budget(const std::vector<double>& sky_share, const std::vector<double>& lost_share, EnergyBudget& e) const {
+    for (std::size_t s = 0; s < m_sides; ++s)
+      for (std::size_t k = 0; k < m_nb; ++k) {
+        const double flux = m_area[s / 2] * m_b_prev[s * m_nb + k];
+        e.reflected[k] += sky_share[s] * flux;
+        e.lost[k] += lost_share[s] * flux;
+      }
+    e.unconverged = m_change;
+  }
+
+  std::vector<double>& h() { return m_h; }
+  std::vector<double>& b() { return m_b; }
+
+ private:
+  // h of patch i's two sides: h0 + G b over their two rows.
+  void gather_patch(std::size_t i) {
+    const float* front = m_g + (2 * i) * m_sides;
+    for (std::size_t k = 0; k < m_nb; ++k) {
+      double sf = 0, sb = 0;
+      dot2(front, front + m_sides, &m_bt[k * m_sides], m_sides, sf, sb);
+      m_h[(2 * i) * m_nb + k] = m_h0[(2 * i) * m_nb + k] + sf;
+      m_h[(2 * i + 1) * m_nb + k] = m_h0[(2 * i + 1) * m_nb + k] + sb;
+    }
+  }
+
+  const float* m_g;
+  std::size_t m_sides, m_n, m_nb;
+  const PatchOptics& m_optics;
+  const std::vector<double>& m_area;
+  std::vector<double> m_h0, m_b, m_b_prev, m_bt, m_h, m_change, m_total;
+};
+
+}  // namespace
+
+RadiativeSolution DenseRadiositySolver::solve(const RadiativeScene& scene, std::span<const ViewDirection>) {
+  radiosity_detail::check_solvable(scene);
+  const std::size_t n = scene.geometry().patch_count(), nb = scene.bands().size();
+  check_dense_memory(n, m_options.form_factors.rays_per_side);
+  const std::vector<std::uint8_t> emits = radiosity_detail::emitting_sides(scene);
+  if (m_cache->needs_form_factors(scene, emits) || !m_matrix) build_matrix(scene, emits);
+  const DirectSun& sun = m_cache->direct_sun(scene, m_options);
+  const PatchOptics optics(scene);
   const auto t0 = Clock::now();
-
-  std::vector<double> area(n);
-  for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
 
   // Sources, as the hit-list solver takes them: the direct sun on each side and the sky it sees.
   std::vector<double> h0;
-  radiosity_detail::source_irradiance(n, nb, m_direct, light, [&](std::size_t s) { return m_sky_share[s]; },
-                                      sol.direct_irradiance, h0);
-  EnergyBudget& e = sol.energy;
-  e.components.assign(m_scene.components().begin(), m_scene.components().end());
-  e.nominal_incident.resize(nb);
-  e.incident.assign(nb, 0.0);
-  for (std::size_t k = 0; k < nb; ++k) e.nominal_incident[k] = light.horizontal(k) * m_scene.tile().area();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < nb; ++k) e.incident[k] += area[i] * (h0[(2 * i) * nb + k] + h0[(2 * i + 1) * nb + k]);
+  RadiativeSolution sol =
+      radiosity_detail::begin_solution(scene, optics, sun, [&](std::size_t s) { return m_sky_share[s]; }, h0);
+  sol.solver = name();
+  RadiosityReport& rep = sol.radiosity.emplace();
+  rep.rays_per_side = m_rays_per_side;
+  rep.form_factor_rays = m_ff_rays;
+  rep.sun_rays = sun.rays;
+  rep.form_factor_bytes = matrix_bytes();
+  rep.seconds_form_factors = m_seconds_ff;
+  rep.seconds_sun = m_cache->seconds_sun();
+  rep.residual.assign(nb, 1.0);
 
-  auto scatter_patch = [&](std::size_t i, const double* h, double* b) { radiosity_detail::scatter_patch(so, nb, i, h, b); };
-  sol.exitance_direct1.assign(sides * nb, 0.0);
-  for (std::size_t i = 0; i < n; ++i) scatter_patch(i, sol.direct_irradiance.data(), sol.exitance_direct1.data());
-
-  const float* g = m_matrix.get();
-  // bt: the exitances by band, [band][side], the vector every row is dotted with.
-  std::vector<double> b(sides * nb, 0.0), b_prev(sides * nb, 0.0), bt(nb * sides, 0.0), h(h0);
-  // h of patch i's two sides: h0 + G b over their two rows.
-  auto gather_patch = [&](std::size_t i) {
-    const float* front = g + (2 * i) * sides;
-    for (std::size_t k = 0; k < nb; ++k) {
-      double sf = 0, sb = 0;
-      dot2(front, front + sides, &bt[k * sides], sides, sf, sb);
-      h[(2 * i) * nb + k] = h0[(2 * i) * nb + k] + sf;
-      h[(2 * i + 1) * nb + k] = h0[(2 * i + 1) * nb + k] + sb;
-    }
-  };
-  // One Jacobi step over all sides: h = h0 + G b (b as in bt), then b = S h; b_prev keeps the old b.
-  auto jacobi_step = [&]() {
-    parallel_for_chunks(n, 32, [&](std::size_t begin, std::size_t end, std::size_t) {
-      for (std::size_t i = begin; i < end; ++i) gather_patch(i);
-    });
-    b_prev.swap(b);
-    for (std::size_t i = 0; i < n; ++i) scatter_patch(i, h.data(), b.data());
-    for (std::size_t s = 0; s < sides; ++s)
-      for (std::size_t k = 0; k < nb; ++k) bt[k * sides + s] = b[s * nb + k];
-  };
-  std::vector<double> change(nb), total(nb);
-  auto sums = [&]() {
-    std::fill(change.begin(), change.end(), 0.0);
-    std::fill(total.begin(), total.end(), 0.0);
-    for (std::size_t s = 0; s < sides; ++s)
-      for (std::size_t k = 0; k < nb; ++k) {
-        change[k] += area[s / 2] * (b[s * nb + k] - b_prev[s * nb + k]);
-        total[k] += area[s / 2] * b[s * nb + k];
-      }
-  };
-
-  sol.residual.assign(nb, 1.0);
+  const std::vector<double> area = radiosity_detail::patch_areas(scene.geometry());
+  DenseIterationState state(m_matrix.get(), m_sides, optics, area, std::move(h0));
   Progress progress("dense radiosity", 0, "sweeps");
   for (int it = 1; it <= m_options.max_iterations; ++it) {
-    if (m_iteration == DenseIteration::jacobi) {
-      jacobi_step();
-    } else {
-      // Gauss-Seidel: each patch from the newest exitances; bt is updated as the sweep goes.
-      b_prev = b;
-      for (std::size_t i = 0; i < n; ++i) {
-        if ((i & 1023) == 0) throw_if_cancelled("dense radiosity");
-        gather_patch(i);
-        scatter_patch(i, h.data(), b.data());
-        for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
-          for (std::size_t k = 0; k < nb; ++k) bt[k * sides + s] = b[s * nb + k];
-      }
-    }
-    sums();
-    bool done = true;
-    for (std::size_t k = 0; k < nb; ++k) {
-      sol.residual[k] = total[k] > 0 ? change[k] / total[k] : 0.0;
-      done = done && sol.residual[k] < m_options.tolerance;
-    }
-    sol.iterations = it;
+    if (m_iteration == DenseIteration::jacobi) state.jacobi_step();
+    else state.gauss_seidel_step();
+    const bool done = state.converged(m_options.tolerance, rep.residual);
+    rep.iterations = it;
     progress.add(1);
     if (done) {
-      sol.converged = true;
+      rep.converged = true;
       break;
     }
   }
   // Gauss-Seidel's h was gathered from exitances of two sweeps: one Jacobi step makes h = h0 + G b_prev and
   // b = S h hold exactly, as they do after every Jacobi step.
   if (m_iteration == DenseIteration::gauss_seidel) {
-    jacobi_step();
-    sums();
-    ++sol.iterations;
+    state.jacobi_step();
+    std::vector<double> last(nb);
+    state.converged(m_options.tolerance, last);
+    ++rep.iterations;
   }
   progress.finish();
-
-  // b_prev is what was propagated (to the sides, the sky and the bottom); b - b_prev was emitted in the last
-  // step and not followed further.
-  e.reflected.assign(nb, 0.0);
-  e.lost.assign(nb, 0.0);
-  for (std::size_t s = 0; s < sides; ++s)
-    for (std::size_t k = 0; k < nb; ++k) {
-      const double flux = area[s / 2] * b_prev[s * nb + k];
-      e.reflected[k] += m_sky_share[s] * flux;
-      e.lost[k] += m_lost_share[s] * flux;
-    }
-  e.unconverged = change;
-  e.absorbed.assign(m_scene.components().size(), std::vector<double>(nb, 0.0));
-  for (std::size_t i = 0; i < n; ++i) {
-    auto& a = e.absorbed[m_scene.patch(PatchId(i)).component];
-    for (std::size_t k = 0; k < nb; ++k) {
-      const std::size_t p = i * nb + k;
-      a[k] += area[i] *
-              ((1 - so.rf[p] - so.tf[p]) * h[(2 * i) * nb + k] + (1 - so.rb[p] - so.tb[p]) * h[(2 * i + 1) * nb + k]);
-    }
-  }
-  sol.irradiance = std::move(h);
-  sol.exitance = std::move(b);
-  sol.seconds_iteration = seconds_since(t0);
+  state.budget(m_sky_share, m_lost_share, sol.energy);
+  sol.irradiance = std::move(state.h());
+  sol.exitance = std::move(state.b());
+  radiosity_detail::end_solution(scene, optics, sol);
+  rep.seconds_iteration = seconds_since(t0);
   return sol;
 }
 

@@ -14,8 +14,8 @@
 // reciprocity (A_i F_ij = A_j F_ji) G[j][i] is the view factor F(j -> i) as the rays estimate it. The
 // irradiance on side j (W/m^2, per band) is then, as in the hit-list solver,
 //   H_j = E_dir,j + E_sky V_j + sum_i G[j][i] B_i,
-// with E_dir, V_j (sky view) and the optics exactly as the hit-list solver takes them (DirectSun,
-// Illumination, OpticalTable), and
+// with E_dir, V_j (sky view) and the optics exactly as the hit-list solver takes them (radiosity/setup.hpp),
+// and
 //   B_front = rho_front H_front + tau_back H_back,   B_back = rho_back H_back + tau_front H_front.
 // Both solvers therefore solve the same discrete system; the only difference in the numbers is the float
 // rounding of G (relative 2^-24 per entry), so the solutions agree per side and band to about 1e-7 relative
@@ -31,25 +31,18 @@
 // relative to the total, is below the tolerance in every band. The energy budget closes to float round-off
 // of G (about 1e-7 of the incident flux): absorbed + reflected + lost + unconverged = incident.
 //
-// Not modelled: rays that a caster returns to the side they left (porous crown facets, crowns/): solve()
+// Not modelled: rays that the caster returns to the side they left (porous crown facets, crowns/): solve()
 // throws InputError for such a scene.
 //
-// Memory: 16 N^2 bytes for the matrix (1.6e9 bytes at 10,000 patches, 6.4e9 at 20,000); the
-// constructor refuses, with LimitError and the estimate, a scene whose matrix does not fit the memory limit
+// Memory: 16 N^2 bytes for the matrix (1.6e9 bytes at 10,000 patches, 6.4e9 at 20,000); solve()
+// refuses, with LimitError and the estimate, a scene whose matrix does not fit the memory limit
 // (core/resources.hpp) before anything is cast or allocated.
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
-#include <sylva/radiosity/form_factors.hpp>
-#include <sylva/radiosity/illumination.hpp>
 #include <sylva/radiosity/solver.hpp>
-#include <sylva/radiosity/sunlit.hpp>
-#include <sylva/raycast/ray_caster.hpp>
-#include <sylva/scene/optics.hpp>
-#include <sylva/scene/scene.hpp>
 
 namespace sylva {
 
@@ -65,16 +58,17 @@ void check_dense_memory(std::size_t patches, int rays_per_side);
 
 // Holds what depends on geometry only (the matrix, the sides' sky and bottom ray counts, sunlit fractions
 // for a sun), so that several bands, optical properties or sun positions reuse it.
-class DenseRadiositySolver {
+class DenseRadiositySolver final : public Solver {
  public:
-  // Throws InputError for the options (as RadiositySolver) and LimitError if the matrix would not fit.
-  DenseRadiositySolver(const Scene& scene, const RayCaster& caster, RadiosityOptions options,
-                       DenseIteration iteration = DenseIteration::jacobi);
-  ~DenseRadiositySolver();
+  // Throws InputError for the options (as RadiositySolver).
+  explicit DenseRadiositySolver(RadiosityOptions options, DenseIteration iteration = DenseIteration::jacobi);
+  ~DenseRadiositySolver() override;
 
-  // As RadiositySolver::solve. In the solution, seconds_form_factors is the ray casting plus the matrix fill,
-  // form_factor_bytes the matrix's bytes, iterations the sweeps (Gauss-Seidel: including the final Jacobi step).
-  RadiositySolution solve(const OpticalTable& optics, const Illumination& light);
+  const char* name() const override { return "dense radiosity"; }
+  // As RadiositySolver::solve; LimitError, before anything is cast, if the matrix would not fit. In the
+  // report, seconds_form_factors is the ray casting plus the matrix fill, form_factor_bytes the matrix's
+  // bytes, iterations the sweeps (Gauss-Seidel: including the final Jacobi step).
+  RadiativeSolution solve(const RadiativeScene& scene, std::span<const ViewDirection> views = {}) override;
 
   std::size_t side_count() const { return m_sides; }
   // G[to][from] as stored (float), see above; 0 before the first solve.
@@ -87,12 +81,11 @@ class DenseRadiositySolver {
   const RadiosityOptions& options() const { return m_options; }
 
  private:
-  void build_matrix(const std::vector<std::uint8_t>& emits);
+  void build_matrix(const RadiativeScene& scene, const std::vector<std::uint8_t>& emits);
 
-  const Scene& m_scene;
-  const RayCaster& m_caster;
   RadiosityOptions m_options;
   DenseIteration m_iteration;
+  std::unique_ptr<radiosity_detail::GeometryCache> m_cache;
   std::size_t m_sides = 0;
   // Anonymous memory mapped for the matrix (transparent huge pages asked for), unmapped by the deleter.
   struct Unmap {
@@ -101,11 +94,9 @@ class DenseRadiositySolver {
   };
   std::unique_ptr<float[], Unmap> m_matrix;       // row-major, [to][from]
   std::vector<double> m_sky_share, m_lost_share;  // per side: rays to the sky, to the bottom, over rays cast
-  std::vector<std::uint8_t> m_emits;
   std::uint64_t m_ff_rays = 0;
-  std::optional<Vec3> m_sun;
-  DirectSun m_direct;
-  double m_seconds_ff = 0, m_seconds_fill = 0, m_seconds_sun = 0;
+  int m_rays_per_side = 0;
+  double m_seconds_ff = 0, m_seconds_fill = 0;
 };
 
 }  // namespace sylva

@@ -8,6 +8,7 @@
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/sampling.hpp>
+#include <sylva/raycast/emission.hpp>
 
 namespace sylva {
 namespace {
@@ -48,16 +49,120 @@ std::vector<PatchId> spatial_patch_order(const Scene& scene) {
   return order;
 }
 
-FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, const FormFactorOptions& options,
+namespace {
+
+// How one side's K rays ended: the attempts drawn (rays that left plus returns), and among them the sky,
+// lost and returned ones.
+struct SideCounts {
+  std::uint32_t attempts = 0, sky = 0, lost = 0, returned = 0;
+};
+
+// The stratified emission of one side: K rays, each written to `out` as the side it reached (or to_sky,
+// to_nothing, to_itself). A ray returned to the side is drawn again, up to `tries` times, from a new point
+// in a new direction: the side's K rays leave, and the returns are counted for the solver.
+class SideEmitter {
+ public:
+  SideEmitter(const Scene& scene, const RayCaster& caster, std::pair<int, int> grid, int tries)
+      : m_scene(scene), m_caster(caster), m_nx(grid.first), m_ny(grid.second), m_k(std::min(65535, m_nx * m_ny)),
+        m_tries(tries), m_pts(std::size_t(m_nx) * m_ny), m_dirs(m_pts.size()), m_perm(m_pts.size()),
+        m_points(m_pts.size()) {}
+
+  SideCounts emit(std::size_t side, std::uint64_t seed, std::uint32_t* out) {
+    const auto patch = PatchId(side / 2);
+    const bool back = (side & 1u) != 0;
+    Rng rng = Rng::for_task(seed, side);
+    stratified_2d(rng, m_nx, m_ny, m_pts);
+    stratified_2d(rng, m_nx, m_ny, m_dirs);
+    // Pair point and direction strata at random (a Latin pairing of the two grids).
+    for (std::uint32_t i = 0; i < m_perm.size(); ++i) m_perm[i] = i;
+    for (std::size_t i = m_perm.size(); i > 1; --i) std::swap(m_perm[i - 1], m_perm[rng.uniform_int(std::uint32_t(i))]);
+    m_scene.sample_points(patch, m_pts, m_points);
+    SideCounts n;
+    for (int r = 0; r < m_k; ++r) {
+      SurfacePoint sp = m_points[r];
+      Point2 u = m_dirs[m_perm[r]];
+      const Emission e = cast_emission(m_caster, std::uint32_t(m_tries), [&](std::uint32_t t) {
+        if (t > 0) {
+          sp = m_scene.sample_point(patch, rng.uniform(), rng.uniform());
+          u = {rng.uniform(), rng.uniform()};
+        }
+        const Vec3 normal = back ? -sp.normal : sp.normal;
+        return Ray::leaving(sp, Frame::from_normal(normal).to_world(sample_cosine_hemisphere(u.x, u.y)));
+      });
+      n.attempts += e.returns + (e.left() ? 1 : 0);
+      n.returned += e.returns;
+      out[r] = record(e, n);
+    }
+    if (n.returned == n.attempts) {
+      // Nothing left this side (it intercepts next to nothing): its light is counted as lost rather than
+      // returned for ever.
+      std::fill_n(out, m_k, to_nothing);
+      n = {std::uint32_t(m_k), 0, std::uint32_t(m_k), 0};
+    }
+    return n;
+  }
+
+ private:
+  static std::uint32_t record(const Emission& e, SideCounts& n) {
+    if (!e.left()) return to_itself;
+    if (e.hit.hit()) return side_index(e.hit.patch, e.hit.side);
+    if (e.hit.kind == HitKind::sky) return ++n.sky, to_sky;
+    return ++n.lost, to_nothing;
+  }
+
+  const Scene& m_scene;
+  const RayCaster& m_caster;
+  int m_nx, m_ny, m_k, m_tries;
+  std::vector<Point2> m_pts, m_dirs;
+  std::vector<std::uint32_t> m_perm;
+  std::vector<SurfacePoint> m_points;
+};
+
+// Per-receiver lists of the sources of `targets` (K per side; sides without rays skipped): a counting
+// sort, sources in increasing order. The receivers are split into ranges, one task each: every task reads
+// all the targets (a stream) and counts and places only its own receivers' rays (the random writes), so
+// the result does not depend on the threads.
+void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k,
+                    std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
+  const std::size_t sides = rays.size();
+  offsets.assign(sides + 1, 0);
+  const std::size_t parts = std::min<std::size_t>(sides, std::size_t(std::max(1, thread_count())));
+  const auto range = [&](std::size_t part) {
+    return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(sides * part / parts), std::uint32_t(sides * (part + 1) / parts));
+  };
+  // op(t, s) for every ray of side s that reached side t, each task over its range of receivers.
+  const auto for_each_ray = [&](const auto& op) {
+    parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t part = begin; part < end; ++part) {
+        const auto [lo, hi] = range(part);
+        for (std::size_t s = 0; s < sides; ++s) {
+          if (!rays[s]) continue;
+          for (int r = 0; r < k; ++r) {
+            const std::uint32_t t = targets[s * k + r];
+            if (t >= lo && t < hi) op(t, s);
+          }
+        }
+      }
+    });
+  };
+  for_each_ray([&](std::uint32_t t, std::size_t) { ++offsets[t + 1]; });
+  for (std::size_t s = 0; s < sides; ++s) offsets[s + 1] += offsets[s];
+  sources.resize(offsets[sides]);
+  std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
+  for_each_ray([&](std::uint32_t t, std::size_t s) { sources[fill[t]++] = std::uint32_t(s); });
+}
+
+}  // namespace
+
+FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOptions& options,
                                std::span<const std::uint8_t> emits, Progress* progress) {
+  const Scene& scene = world.geometry();
   if (options.rays_per_side < 1 || options.rays_per_side > 65535)
     throw InputError(fmt::format("rays per side {} is outside [1, 65535]", options.rays_per_side));
   const std::size_t sides = 2 * scene.patch_count();
   SYLVA_CHECK(emits.size() == sides, "{} emission flags for {} sides", emits.size(), sides);
-  // Plain ints, not a structured binding: lambdas below use them (clang 14 cannot capture bindings).
   const std::pair<int, int> grid = stratified_grid(options.rays_per_side);
-  const int nx = grid.first, ny = grid.second;
-  const int k = std::min(65535, nx * ny);
+  const int k = std::min(65535, grid.first * grid.second);
   const int tries = std::clamp(65535 / k, 1, 64);  // draws per ray when a caster returns rays (porous facets)
   if (sides > std::size_t(to_itself) - 1) throw LimitError(fmt::format("{} patch sides exceed the 32-bit side index", sides));
 
@@ -74,102 +179,23 @@ FormFactors FormFactors::build(const Scene& scene, const RayCaster& caster, cons
   // sides in the patches' spatial order.
   const std::vector<PatchId> order = spatial_patch_order(scene);
   parallel_for_chunks(sides, 64, [&](std::size_t begin, std::size_t end, std::size_t) {
-    std::vector<Point2> pts(std::size_t(nx) * ny), dirs(std::size_t(nx) * ny);
-    std::vector<std::uint32_t> perm(pts.size());
-    std::vector<SurfacePoint> points(pts.size());
+    SideEmitter emitter(scene, world.caster(), grid, tries);
     for (std::size_t i = begin; i < end; ++i) {
       const std::size_t s = 2 * std::size_t(order[i / 2]) + (i & 1u);
-      std::uint32_t* out = targets.data() + s * std::size_t(k);
       if (!emits[s]) continue;
-      const auto patch = PatchId(s / 2);
-      const bool back = (s & 1u) != 0;
-      Rng rng = Rng::for_task(options.seed, s);
-      stratified_2d(rng, nx, ny, pts);
-      stratified_2d(rng, nx, ny, dirs);
-      // Pair point and direction strata at random (a Latin pairing of the two grids).
-      for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
-      for (std::size_t i = perm.size(); i > 1; --i) std::swap(perm[i - 1], perm[rng.uniform_int(std::uint32_t(i))]);
-      scene.sample_points(patch, pts, points);
-      std::uint32_t sky = 0, lost = 0, returned = 0, attempts = 0;
-      for (int r = 0; r < k; ++r) {
-        SurfacePoint sp = points[r];
-        Point2 u = dirs[perm[r]];
-        Hit h;
-        bool came_back = false;
-        // A ray returned to the side (ray.hpp, is_return) is drawn again, up to `tries` times, from a new
-        // point in a new direction: the side's K rays leave, and the returns are counted for the solver.
-        for (int t = 0; t < tries; ++t) {
-          if (t > 0) {
-            sp = scene.sample_point(patch, rng.uniform(), rng.uniform());
-            u = {rng.uniform(), rng.uniform()};
-          }
-          const Vec3 n = back ? -sp.normal : sp.normal;
-          const Ray ray = Ray::leaving(sp, Frame::from_normal(n).to_world(sample_cosine_hemisphere(u.x, u.y)));
-          h = caster.intersect(ray);
-          ++attempts;
-          came_back = is_return(h, ray);
-          if (!came_back) break;
-          ++returned;
-        }
-        if (came_back) {
-          out[r] = to_itself;
-        } else if (h.hit()) {
-          out[r] = side_index(h.patch, h.side);
-        } else if (h.kind == HitKind::sky) {
-          out[r] = to_sky;
-          ++sky;
-        } else {
-          out[r] = to_nothing;
-          ++lost;
-        }
-      }
-      if (returned == attempts) {
-        // Nothing left this side (it intercepts next to nothing): its light is counted as lost rather
-        // than returned for ever.
-        for (int r = 0; r < k; ++r) out[r] = to_nothing;
-        lost = std::uint32_t(k);
-        returned = 0;
-        attempts = std::uint32_t(k);
-      }
-      ff.m_rays[s] = std::uint16_t(attempts);
-      ff.m_sky[s] = std::uint16_t(sky);
-      ff.m_lost[s] = std::uint16_t(lost);
-      ff.m_returned[s] = std::uint16_t(returned);
+      const SideCounts n = emitter.emit(s, options.seed, targets.data() + s * std::size_t(k));
+      ff.m_rays[s] = std::uint16_t(n.attempts);
+      ff.m_sky[s] = std::uint16_t(n.sky);
+      ff.m_lost[s] = std::uint16_t(n.lost);
+      ff.m_returned[s] = std::uint16_t(n.returned);
     }
     if (progress) progress->add(std::uint64_t(end - begin) * k);
   });
 
   const auto t1 = std::chrono::steady_clock::now();
   ff.m_seconds_casting = std::chrono::duration<double>(t1 - t0).count();
-  // Invert into per-receiver lists (a counting sort; sources stay in increasing order). The receivers are
-  // split into ranges, one task each: every task reads all the targets (a stream) and counts and places
-  // only its own receivers' rays (the random writes), so the result does not depend on the threads.
   for (std::size_t s = 0; s < sides; ++s) ff.m_total_rays += ff.m_rays[s];
-  ff.m_offsets.assign(sides + 1, 0);
-  const std::size_t parts = std::min<std::size_t>(sides, std::size_t(std::max(1, thread_count())));
-  const auto range = [&](std::size_t part) {
-    return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(sides * part / parts), std::uint32_t(sides * (part + 1) / parts));
-  };
-  // op(t, s) for every ray of side s that reached side t, each task over its range of receivers.
-  const auto for_each_ray = [&](const auto& op) {
-    parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
-      for (std::size_t part = begin; part < end; ++part) {
-        const auto [lo, hi] = range(part);
-        for (std::size_t s = 0; s < sides; ++s) {
-          if (!ff.m_rays[s]) continue;
-          for (int r = 0; r < k; ++r) {
-            const std::uint32_t t = targets[s * k + r];
-            if (t >= lo && t < hi) op(t, s);
-          }
-        }
-      }
-    });
-  };
-  for_each_ray([&](std::uint32_t t, std::size_t) { ++ff.m_offsets[t + 1]; });
-  for (std::size_t s = 0; s < sides; ++s) ff.m_offsets[s + 1] += ff.m_offsets[s];
-  ff.m_sources.resize(ff.m_offsets[sides]);
-  std::vector<std::uint64_t> fill(ff.m_offsets.begin(), ff.m_offsets.end() - 1);
-  for_each_ray([&](std::uint32_t t, std::size_t s) { ff.m_sources[fill[t]++] = std::uint32_t(s); });
+  invert_targets(targets, ff.m_rays, k, ff.m_offsets, ff.m_sources);
   ff.m_seconds_inversion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return ff;
 }

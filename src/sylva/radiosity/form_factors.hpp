@@ -5,9 +5,10 @@
 // From each emitting side, K rays leave from stratified points of the patch in stratified
 // cosine-weighted directions around the side's normal, through the periodic tile. Each ray records what
 // it reaches: a side, the sky (it left through the top), nothing (it left through the bottom, or was
-// lost after the wrap limit), or its own side again: a caster may return a ray to the point it left, at
-// distance 0 (a porous crown facet's emission, crowns/porous_caster.hpp), which is no interaction but
-// light to be emitted again. Such a ray is drawn again (new point, new direction) up to 64 times, so
+// lost after the wrap limit), or its own side again: the scene's caster may return a ray to the side it
+// left (HitKind::returned: a porous crown facet's emission, crowns/porous_caster.hpp), which is no
+// interaction but light to be emitted again (raycast/emission.hpp). Such a ray is drawn again (new
+// point, new direction) up to 64 times, so
 // that K rays leave; rays(i) then counts every draw and returned_hits(i) the returns, and
 // F(i -> j) = (rays of i reaching j) / rays(i). A side none of whose rays leave has them counted lost.
 // The lists are kept inverted, per receiving side, so that a gather over them moves all bands at once
@@ -19,8 +20,7 @@
 #include <vector>
 
 #include <sylva/core/progress.hpp>
-#include <sylva/raycast/ray_caster.hpp>
-#include <sylva/scene/scene.hpp>
+#include <sylva/radiative/radiative_scene.hpp>
 
 namespace sylva {
 
@@ -38,8 +38,9 @@ struct FormFactorOptions {
 
 class FormFactors {
  public:
-  // emits[s] == 0 marks a side that casts no rays (the black back of a one-sided soil).
-  static FormFactors build(const Scene& scene, const RayCaster& caster, const FormFactorOptions& options,
+  // Casts through the scene's caster. emits[s] == 0 marks a side that casts no rays (the black back of a
+  // one-sided soil).
+  static FormFactors build(const RadiativeScene& scene, const FormFactorOptions& options,
                            std::span<const std::uint8_t> emits, Progress* progress = nullptr);
 
   std::size_t side_count() const { return m_rays.size(); }

@@ -1,244 +1,205 @@
 #include <sylva/radiosity/solver.hpp>
 
-#include <chrono>
-#include <cmath>
-
 #include <fmt/format.h>
 
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
-#include <sylva/radiosity/patch_terms.hpp>
+#include <sylva/core/progress.hpp>
+#include <sylva/radiosity/setup.hpp>
 
 namespace sylva {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using radiosity_detail::Clock;
+using radiosity_detail::seconds_since;
 
-using radiosity_detail::PatchOptics;
-using radiosity_detail::patch_optics;
+// The order-by-order sum over the hit lists. Per side and band: dh the irradiance an order brings, db the
+// exitance it makes, flux what each of the side's rays carries.
+class HitListIteration {
+ public:
+  HitListIteration(const FormFactors& ff, const PatchOptics& optics, const std::vector<double>& area,
+                   RadiativeSolution& sol, std::vector<double> h0)
+      : m_ff(ff), m_optics(optics), m_area(area), m_sol(sol), m_sides(ff.side_count()), m_nb(optics.bands),
+        m_dh(std::move(h0)), m_db(m_sides * m_nb, 0.0), m_flux(m_sides * m_nb, 0.0) {
+    m_sol.irradiance = m_dh;
+    m_sol.exitance.assign(m_sides * m_nb, 0.0);
+    // Rays returned to the side they left (porous crown facets) are emitted again unchanged, a share f_s
+    // of every emission, so the side's exitance is what it scatters over (1 - f_s): the geometric series of
+    // the returns summed at once. Only the rays that leave carry flux out.
+    for (std::size_t s = 0; s < m_sides; ++s)
+      if (ff.returned_hits(std::uint32_t(s)) > 0) {
+        if (m_sol.re_emission.empty()) m_sol.re_emission.assign(m_sides, 1.0);
+        m_sol.re_emission[s] = 1.0 / (1.0 - ff.returned_fraction(std::uint32_t(s)));
+      }
+  }
 
-// B from H for every patch (radiosity_detail::scatter_patch).
-void scatter(const PatchOptics& o, std::size_t n, std::size_t nb, const std::vector<double>& h, std::vector<double>& b) {
-  parallel_for_chunks(n, 4096, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for (std::size_t i = begin; i < end; ++i) radiosity_detail::scatter_patch(o, nb, i, h.data(), b.data());
-  });
-}
+  // The exitance of the order whose irradiance is in dh, with what its sides emit again.
+  void scatter() {
+    radiosity_detail::scatter_all(m_optics, m_dh, m_db);
+    if (m_sol.re_emission.empty()) return;
+    for (std::size_t s = 0; s < m_sides; ++s)
+      for (std::size_t k = 0; k < m_nb; ++k) m_db[s * m_nb + k] *= m_sol.re_emission[s];
+  }
 
-// Sums f(begin, end, partial) over chunks in a fixed order, so the total does not depend on threads.
-template <typename Fn>
-std::vector<double> reduce_chunks(std::size_t n, std::size_t nb, std::size_t grain, Fn&& fn) {
-  const std::size_t chunks = (n + grain - 1) / grain;
-  std::vector<double> partial(std::max<std::size_t>(1, chunks) * nb, 0.0);
-  parallel_for_chunks(n, grain, [&](std::size_t begin, std::size_t end, std::size_t c) { fn(begin, end, &partial[c * nb]); });
-  std::vector<double> total(nb, 0.0);
-  for (std::size_t c = 0; c < chunks; ++c)
-    for (std::size_t k = 0; k < nb; ++k) total[k] += partial[c * nb + k];
-  return total;
-}
+  // Adds the order's exitance to the solution; true when its relative size is below the tolerance in every
+  // band (the residuals are the solution's).
+  bool add_order(double tolerance) {
+    const auto order = parallel_sum_chunks(m_sides, m_nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
+      for (std::size_t s = b; s < en; ++s) {
+        const double a = m_area[s / 2];
+        for (std::size_t k = 0; k < m_nb; ++k) {
+          m_sol.exitance[s * m_nb + k] += m_db[s * m_nb + k];
+          out[k] += a * m_db[s * m_nb + k];
+        }
+      }
+    });
+    const auto total = parallel_sum_chunks(m_sides, m_nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
+      for (std::size_t s = b; s < en; ++s)
+        for (std::size_t k = 0; k < m_nb; ++k) out[k] += m_area[s / 2] * m_sol.exitance[s * m_nb + k];
+    });
+    bool done = true;
+    for (std::size_t k = 0; k < m_nb; ++k) {
+      m_residual[k] = total[k] > 0 ? order[k] / total[k] : 0.0;
+      done = done && m_residual[k] < tolerance;
+    }
+    return done;
+  }
+
+  // Sends the order's exitance along the rays: to the sky and the bottom (the budget), and to every side
+  // they reached (the next order's irradiance).
+  void propagate() {
+    // Each ray of side s carries db_s A_s / K_s.
+    parallel_for_chunks(m_sides, 8192, [&](std::size_t b, std::size_t en, std::size_t) {
+      for (std::size_t s = b; s < en; ++s) {
+        const std::uint32_t k_rays = m_ff.rays(std::uint32_t(s));
+        const double w = k_rays ? m_area[s / 2] / k_rays : 0.0;
+        for (std::size_t k = 0; k < m_nb; ++k) m_flux[s * m_nb + k] = w * m_db[s * m_nb + k];
+      }
+    });
+    const auto escaped = parallel_sum_chunks(m_sides, 2 * m_nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
+      for (std::size_t s = b; s < en; ++s) {
+        const double sky = m_ff.sky_hits(std::uint32_t(s)), lost = m_ff.lost_hits(std::uint32_t(s));
+        for (std::size_t k = 0; k < m_nb; ++k) {
+          out[k] += sky * m_flux[s * m_nb + k];
+          out[m_nb + k] += lost * m_flux[s * m_nb + k];
+        }
+      }
+    });
+    for (std::size_t k = 0; k < m_nb; ++k) {
+      m_sol.energy.reflected[k] += escaped[k];
+      m_sol.energy.lost[k] += escaped[m_nb + k];
+    }
+    gather();
+  }
+
+  // The flux the current order's exitance sends out of its sides (the returns stay), W per band.
+  std::vector<double> leaving() const {
+    std::vector<double> out(m_nb, 0.0);
+    for (std::size_t s = 0; s < m_sides; ++s) {
+      const double a = m_area[s / 2] / (m_sol.re_emission.empty() ? 1.0 : m_sol.re_emission[s]);
+      for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[s * m_nb + k];
+    }
+    return out;
+  }
+
+  std::vector<double>& residual() { return m_residual; }
+
+ private:
+  // Every receiving side sums the flux of the rays that reached it.
+  void gather() {
+    parallel_for_chunks(m_sides, 1024, [&](std::size_t b, std::size_t en, std::size_t) {
+      std::vector<double> acc(m_nb);
+      for (std::size_t s = b; s < en; ++s) {
+        std::fill(acc.begin(), acc.end(), 0.0);
+        for (std::uint32_t src : m_ff.incoming(std::uint32_t(s))) {
+          const double* f = &m_flux[std::size_t(src) * m_nb];
+          for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
+        }
+        const double inv_a = 1.0 / m_area[s / 2];
+        for (std::size_t k = 0; k < m_nb; ++k) {
+          m_dh[s * m_nb + k] = acc[k] * inv_a;
+          m_sol.irradiance[s * m_nb + k] += m_dh[s * m_nb + k];
+        }
+      }
+    });
+  }
+
+  const FormFactors& m_ff;
+  const PatchOptics& m_optics;
+  const std::vector<double>& m_area;
+  RadiativeSolution& m_sol;
+  std::size_t m_sides, m_nb;
+  std::vector<double> m_dh, m_db, m_flux;
+  std::vector<double> m_residual = std::vector<double>(m_nb, 1.0);
+};
 
 }  // namespace
 
-double EnergyBudget::closure(std::size_t b) const {
-  double out = reflected[b] + lost[b] + unconverged[b];
-  for (const auto& a : absorbed) out += a[b];
-  return incident[b] - out;
+void RadiosityOptions::validate() const {
+  if (!(tolerance > 0 && tolerance < 1)) throw InputError(fmt::format("radiosity tolerance {} is outside (0, 1)", tolerance));
+  if (max_iterations < 1) throw InputError(fmt::format("max iterations {} is not positive", max_iterations));
 }
 
-double RadiositySolution::absorbed(const Scene& scene, const std::vector<const ComponentOptics*>& optics, PatchId p,
-                                   std::size_t b) const {
-  const ComponentOptics& c = *optics[scene.patch(p).component];
-  const double af = 1 - c.front.reflectance[b] - c.front.transmittance[b];
-  const double ab = 1 - c.back.reflectance[b] - c.back.transmittance[b];
-  return scene.patch(p).area * (af * H(p, Side::front, b) + ab * H(p, Side::back, b));
-}
-
-RadiositySolver::RadiositySolver(const Scene& scene, const RayCaster& caster, RadiosityOptions options)
-    : m_scene(scene), m_caster(caster), m_options(options) {
-  if (!(options.tolerance > 0 && options.tolerance < 1))
-    throw InputError(fmt::format("radiosity tolerance {} is outside (0, 1)", options.tolerance));
-  if (options.max_iterations < 1) throw InputError(fmt::format("max iterations {} is not positive", options.max_iterations));
+RadiositySolver::RadiositySolver(RadiosityOptions options)
+    : m_options(options), m_cache(std::make_unique<radiosity_detail::GeometryCache>()) {
+  m_options.validate();
 }
 
 RadiositySolver::~RadiositySolver() = default;
 
-RadiositySolution RadiositySolver::solve(const OpticalTable& table, const Illumination& light) {
-  const BandSet& bands = table.bands();
-  light.validate(bands);
-  const auto optics = table.resolve(m_scene);
-  const std::size_t n = m_scene.patch_count(), nb = bands.size(), sides = 2 * n;
-  if (n == 0) throw InputError("the scene has no patches");
-  if (nb == 0) throw InputError("no bands to solve");
+RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<const ViewDirection>) {
+  radiosity_detail::check_solvable(scene);
+  const std::size_t n = scene.geometry().patch_count();
 
-  // Geometry-only work, done once per scene (and per sun position).
-  std::vector<std::uint8_t> emits(sides, 1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (optics[m_scene.patch(PatchId(i)).component]->one_sided) emits[2 * i + 1] = 0;
-  if (!m_ff || emits != m_emits) {
+  // Geometry-only work, done once per geometry (and per sun position).
+  const std::vector<std::uint8_t> emits = radiosity_detail::emitting_sides(scene);
+  if (m_cache->needs_form_factors(scene, emits)) {
     const auto t0 = Clock::now();
-    Progress progress("form factors", std::uint64_t(sides) * m_options.form_factors.rays_per_side, "rays");
-    m_ff = std::make_unique<FormFactors>(FormFactors::build(m_scene, m_caster, m_options.form_factors, emits, &progress));
-    m_emits = emits;
+    Progress progress("form factors", std::uint64_t(2 * n) * m_options.form_factors.rays_per_side, "rays");
+    m_ff = std::make_unique<FormFactors>(FormFactors::build(scene, m_options.form_factors, emits, &progress));
     m_seconds_ff = seconds_since(t0);
   }
-  const Vec3 sun = light.sun_direction();
-  if (!m_sun || length(*m_sun - sun) > 1e-12) {
-    const auto t0 = Clock::now();
-    Progress progress("sunlit fractions", std::uint64_t(n) * m_options.sun_samples, "rays");
-    m_direct = compute_direct_sun(m_scene, m_caster, sun, m_options.sun_samples, m_options.form_factors.seed, &progress);
-    m_sun = sun;
-    m_seconds_sun = seconds_since(t0);
-  }
+  const DirectSun& sun = m_cache->direct_sun(scene, m_options);
   const FormFactors& ff = *m_ff;
-  const PatchOptics po = patch_optics(m_scene, optics, nb);
-
-  RadiositySolution sol;
-  sol.bands = bands;
-  sol.patch_count = n;
-  sol.direct = m_direct;
-  sol.form_factor_rays = ff.total_rays();
-  sol.sun_rays = m_direct.rays;
-  sol.seconds_form_factors = m_seconds_ff;
-  sol.seconds_sun = m_seconds_sun;
-  sol.form_factor_bytes = ff.memory_bytes();
+  const PatchOptics optics(scene);
   const auto t0 = Clock::now();
 
-  std::vector<double> area(n);
-  for (std::size_t i = 0; i < n; ++i) area[i] = m_scene.patch(PatchId(i)).area;
+  std::vector<double> h0;
+  RadiativeSolution sol = radiosity_detail::begin_solution(
+      scene, optics, sun, [&](std::size_t s) { return ff.sky_fraction(std::uint32_t(s)); }, h0);
+  sol.solver = name();
+  RadiosityReport& rep = sol.radiosity.emplace();
+  rep.rays_per_side = ff.rays_per_side();
+  rep.form_factor_rays = ff.total_rays();
+  rep.sun_rays = sun.rays;
+  rep.form_factor_bytes = ff.memory_bytes();
+  rep.seconds_form_factors = m_seconds_ff;
+  rep.seconds_sun = m_cache->seconds_sun();
 
-  // Sources: the direct sun on each side, and the sky seen by each side.
-  std::vector<double> dh;
-  radiosity_detail::source_irradiance(
-      n, nb, m_direct, light, [&](std::size_t s) { return ff.sky_fraction(std::uint32_t(s)); }, sol.direct_irradiance, dh);
-  EnergyBudget& e = sol.energy;
-  e.components.assign(m_scene.components().begin(), m_scene.components().end());
-  e.nominal_incident.resize(nb);
-  for (std::size_t k = 0; k < nb; ++k) e.nominal_incident[k] = light.horizontal(k) * m_scene.tile().area();
-  e.incident = reduce_chunks(n, nb, 4096, [&](std::size_t b, std::size_t en, double* out) {
-    for (std::size_t i = b; i < en; ++i)
-      for (std::size_t k = 0; k < nb; ++k) out[k] += area[i] * (dh[(2 * i) * nb + k] + dh[(2 * i + 1) * nb + k]);
-  });
-  e.reflected.assign(nb, 0.0);
-  e.lost.assign(nb, 0.0);
-
-  sol.exitance_direct1.assign(sides * nb, 0.0);
-  scatter(po, n, nb, sol.direct_irradiance, sol.exitance_direct1);
-
-  sol.irradiance = dh;
-  sol.exitance.assign(sides * nb, 0.0);
-  std::vector<double> db(sides * nb, 0.0), flux(sides * nb, 0.0);
-  // Rays returned to the side they left (porous crown facets, crowns/porous_caster.hpp) are emitted again
-  // unchanged, a share f_s of every emission, so the side's exitance is what it scatters over (1 - f_s):
-  // the geometric series of the returns summed at once. Only the rays that leave carry flux out.
-  std::vector<double> re_emission;
-  for (std::size_t s = 0; s < sides; ++s)
-    if (ff.returned_hits(std::uint32_t(s)) > 0) {
-      if (re_emission.empty()) re_emission.assign(sides, 1.0);
-      re_emission[s] = 1.0 / (1.0 - ff.returned_fraction(std::uint32_t(s)));
-    }
-  const auto emit_again = [&](std::vector<double>& b) {
-    if (re_emission.empty()) return;
-    for (std::size_t s = 0; s < sides; ++s)
-      for (std::size_t k = 0; k < nb; ++k) b[s * nb + k] *= re_emission[s];
-  };
-  sol.re_emission = re_emission;
-  // The flux an order's exitance sends out of its sides (the returns stay), W per band.
-  const auto leaving = [&](const std::vector<double>& b) {
-    std::vector<double> out(nb, 0.0);
-    for (std::size_t s = 0; s < sides; ++s) {
-      const double a = area[s / 2] / (re_emission.empty() ? 1.0 : re_emission[s]);
-      for (std::size_t k = 0; k < nb; ++k) out[k] += a * b[s * nb + k];
-    }
-    return out;
-  };
-  // exitance_direct1 stays the first emission (S_d): the BRF sensor's single scattering at a point; what
-  // the returns add to it is counted with the multiple scattering.
-  sol.residual.assign(nb, 1.0);
+  const std::vector<double> area = radiosity_detail::patch_areas(scene.geometry());
+  HitListIteration orders(ff, optics, area, sol, std::move(h0));
+  // first_exitance stays the first emission (the BRF sensor's single scattering at a point); what the
+  // returns add to it is counted with the multiple scattering.
   Progress progress("radiosity", 0, "orders");
   for (int it = 1; it <= m_options.max_iterations; ++it) {
-    scatter(po, n, nb, dh, db);
-    emit_again(db);
-    // Total exitance of this order and so far, per band (area-weighted).
-    const auto order = reduce_chunks(sides, nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
-      for (std::size_t s = b; s < en; ++s) {
-        const double a = area[s / 2];
-        for (std::size_t k = 0; k < nb; ++k) {
-          sol.exitance[s * nb + k] += db[s * nb + k];
-          out[k] += a * db[s * nb + k];
-        }
-      }
-    });
-    const auto total = reduce_chunks(sides, nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
-      for (std::size_t s = b; s < en; ++s)
-        for (std::size_t k = 0; k < nb; ++k) out[k] += area[s / 2] * sol.exitance[s * nb + k];
-    });
-    bool done = true;
-    for (std::size_t k = 0; k < nb; ++k) {
-      sol.residual[k] = total[k] > 0 ? order[k] / total[k] : 0.0;
-      done = done && sol.residual[k] < m_options.tolerance;
-    }
-    sol.iterations = it;
+    orders.scatter();
+    const bool done = orders.add_order(m_options.tolerance);
+    rep.iterations = it;
     progress.add(1);
     if (done) {
-      e.unconverged = leaving(db);
-      sol.converged = true;
+      rep.converged = true;
       break;
     }
-    // Each ray of side s carries db_s A_s / K_s; the sky and the bottom take their share.
-    parallel_for_chunks(sides, 8192, [&](std::size_t b, std::size_t en, std::size_t) {
-      for (std::size_t s = b; s < en; ++s) {
-        const std::uint32_t k_rays = ff.rays(std::uint32_t(s));
-        const double w = k_rays ? area[s / 2] / k_rays : 0.0;
-        for (std::size_t k = 0; k < nb; ++k) flux[s * nb + k] = w * db[s * nb + k];
-      }
-    });
-    const auto out_sky = reduce_chunks(sides, 2 * nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
-      for (std::size_t s = b; s < en; ++s) {
-        const double sky = ff.sky_hits(std::uint32_t(s)), lost = ff.lost_hits(std::uint32_t(s));
-        for (std::size_t k = 0; k < nb; ++k) {
-          out[k] += sky * flux[s * nb + k];
-          out[nb + k] += lost * flux[s * nb + k];
-        }
-      }
-    });
-    for (std::size_t k = 0; k < nb; ++k) {
-      e.reflected[k] += out_sky[k];
-      e.lost[k] += out_sky[nb + k];
-    }
-    // Gather: every receiving side sums the flux of the rays that reached it.
-    parallel_for_chunks(sides, 1024, [&](std::size_t b, std::size_t en, std::size_t) {
-      std::vector<double> acc(nb);
-      for (std::size_t s = b; s < en; ++s) {
-        std::fill(acc.begin(), acc.end(), 0.0);
-        for (std::uint32_t src : ff.incoming(std::uint32_t(s))) {
-          const double* f = &flux[std::size_t(src) * nb];
-          for (std::size_t k = 0; k < nb; ++k) acc[k] += f[k];
-        }
-        const double inv_a = 1.0 / area[s / 2];
-        for (std::size_t k = 0; k < nb; ++k) {
-          dh[s * nb + k] = acc[k] * inv_a;
-          sol.irradiance[s * nb + k] += dh[s * nb + k];
-        }
-      }
-    });
+    orders.propagate();
   }
   progress.finish();
-  if (!sol.converged) {
-    // The last order was received but not scattered on: what it would emit is unconverged.
-    scatter(po, n, nb, dh, db);
-    emit_again(db);
-    e.unconverged = leaving(db);
-  }
-  e.absorbed.assign(m_scene.components().size(), std::vector<double>(nb, 0.0));
-  for (std::size_t i = 0; i < n; ++i) {
-    auto& a = e.absorbed[m_scene.patch(PatchId(i)).component];
-    for (std::size_t k = 0; k < nb; ++k) {
-      const std::size_t p = i * nb + k;
-      a[k] += area[i] * ((1 - po.rf[p] - po.tf[p]) * sol.irradiance[(2 * i) * nb + k] +
-                         (1 - po.rb[p] - po.tb[p]) * sol.irradiance[(2 * i + 1) * nb + k]);
-    }
-  }
-  sol.seconds_iteration = seconds_since(t0);
+  // The last order received and not yet scattered (not converged), or scattered and not propagated, is
+  // what the iteration did not follow further.
+  if (!rep.converged) orders.scatter();
+  sol.energy.unconverged = orders.leaving();
+  rep.residual = orders.residual();
+  radiosity_detail::end_solution(scene, optics, sol);
+  rep.seconds_iteration = seconds_since(t0);
   return sol;
 }
 

@@ -9,8 +9,10 @@
 
 namespace sylva {
 
-DirectSun compute_direct_sun(const Scene& scene, const RayCaster& caster, const Vec3& sun, int samples,
-                             std::uint64_t seed, Progress* progress) {
+DirectSun compute_direct_sun(const RadiativeScene& world, int samples, std::uint64_t seed, Progress* progress) {
+  const Scene& scene = world.geometry();
+  const RayCaster& caster = world.caster();
+  const Vec3 sun = world.light().sun_direction();
   if (samples < 1 || samples > 1 << 20) throw InputError(fmt::format("sun samples per patch {} is outside [1, 2^20]", samples));
   const std::size_t n = scene.patch_count();
   DirectSun d;

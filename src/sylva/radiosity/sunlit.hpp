@@ -6,8 +6,7 @@
 #include <vector>
 
 #include <sylva/core/progress.hpp>
-#include <sylva/raycast/ray_caster.hpp>
-#include <sylva/scene/scene.hpp>
+#include <sylva/radiative/radiative_scene.hpp>
 
 namespace sylva {
 
@@ -20,8 +19,7 @@ struct DirectSun {
   std::uint64_t rays = 0;
 };
 
-// samples: shadow rays per patch (stratified), >= 1. `sun` is the unit vector toward the sun.
-DirectSun compute_direct_sun(const Scene& scene, const RayCaster& caster, const Vec3& sun, int samples,
-                             std::uint64_t seed, Progress* progress = nullptr);
+// For the scene's sun, through its caster. samples: shadow rays per patch (stratified), >= 1.
+DirectSun compute_direct_sun(const RadiativeScene& scene, int samples, std::uint64_t seed, Progress* progress = nullptr);
 
 }  // namespace sylva

@@ -1,5 +1,5 @@
 add_library(sylva_raycast
-  periodic.cpp
+  ray_caster.cpp
   embree/embree_caster.cpp
 )
 target_link_libraries(sylva_raycast PUBLIC sylva::scene PRIVATE embree sylva_warnings)

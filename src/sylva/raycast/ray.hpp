@@ -38,6 +38,11 @@ enum class HitKind : std::uint8_t {
   bottom,  // left through the bottom of the scene (below the lowest geometry)
   none,    // nothing before tmax
   lost,    // still inside after the wrap limit (a ray parallel to the ground, say)
+  // Returned to the side of the point it left: light leaving there along this direction does not leave
+  // (a porous crown facet's emission that its foliage would not send, crowns/porous_caster.hpp). It is
+  // no interaction: the light is emitted again (raycast/emission.hpp is where that rule is applied).
+  // patch, triangle, side, point, normal and image name the point and side the ray left.
+  returned,
 };
 
 struct Hit {
@@ -56,14 +61,5 @@ struct Hit {
   // The hit as a point to leave from (a reflected, transmitted or shadow ray).
   SurfacePoint surface_point() const { return {point, normal, patch, triangle, image_dx, image_dy}; }
 };
-
-// Whether a hit is the ray returned to the side of the point it left, at distance 0: a caster's way of
-// saying that light leaving there along this direction does not leave (a porous crown facet's emission,
-// crowns/porous_caster.hpp). It is no interaction: callers emit that light again.
-inline bool is_return(const Hit& h, const Ray& r) {
-  return h.hit() && h.patch == r.exclude_patch && h.triangle == r.exclude_triangle && h.distance == 0 &&
-         h.image_dx == r.exclude_dx && h.image_dy == r.exclude_dy &&
-         (h.side == Side::front) == (dot(r.direction, h.normal) > 0);
-}
 
 }  // namespace sylva

@@ -1,6 +1,6 @@
 #pragma once
 // What a ray-casting back end provides: queries on one straight segment inside the tile's column.
-// The periodic logic (raycast/periodic.cpp) is written once on top of it.
+// The periodic logic (raycast/ray_caster.cpp) is written once on top of it.
 
 #include <cstdint>
 

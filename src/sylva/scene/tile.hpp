@@ -1,7 +1,7 @@
 #pragma once
 // The periodic tile: the scene is one repeating unit of an infinite canopy.
 // Frame: x east, y north, z up, metres. The tile is x in [x0, x1), y in [y0, y1); a ray leaving through
-// a side wall re-enters through the opposite wall with the same direction (see raycast/periodic.hpp).
+// a side wall re-enters through the opposite wall with the same direction (see raycast/ray_caster.hpp, RayCasterOptions::periodic).
 
 #include <cmath>
 

@@ -3,21 +3,22 @@
 //
 // BRF(view) = pi L(view) / E_h per band, L the mean radiance leaving the periodic tile toward the sensor,
 // E_h the horizontal irradiance at the top (with a diffuse sky the same ratio is the HDRF).
-// The radiance of a view ray's hit point x on side s of patch i is
+// The radiance of a view ray's hit point x on side s of patch i (sensors/radiance.hpp) is
 //   L = [ sunlit(x) E_sun |n . sun| chi + (B_i^s - B1_i^s) ] / pi,
 // the single scattering of the direct sun computed at x itself with a shadow ray (so the hotspot is
 // resolved at the scale of the point, not of the patch), plus the multiple scattering: by default
 // gathered at x (rho_s H_d(x, s) + tau H_d(x, -s), H_d the diffuse irradiance that rays from x find in
 // the solution's exitances and the sky), or the patch side's B - B1 (B1 its first-order direct part). chi is the reflectance of side s when
 // the sun lights side s, else the transmittance of light arriving on the other side.
-// Components whose optics are one-sided (the ground) count as soil, all others as leaves.
+// Components whose optics are one-sided (the ground) count as ground (soil), all others as canopy.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <sylva/core/progress.hpp>
-#include <sylva/radiosity/solver.hpp>
-#include <sylva/sensors/view.hpp>
+#include <sylva/radiative/brf_view.hpp>
+#include <sylva/sensors/radiance.hpp>
 
 namespace sylva {
 
@@ -37,27 +38,13 @@ struct BrfSensorOptions {
   double fov_deg = 10;        // perspective: full cone angle
   double distance_m = 100;    // perspective: from the aim point (tile centre on the ground)
   std::uint64_t seed = 1;
+
+  // Throws InputError naming the value when one is out of range.
+  void validate() const;
 };
 
-struct BrfBand {
-  double brf = 0, standard_error = 0;
-  double single_leaf = 0, single_soil = 0, multiple = 0;  // brf = single_leaf + single_soil + multiple
-};
-
-// Fractions of the view (of the rays) that see each kind of surface; they sum to 1.
-struct ViewFractions {
-  double sunlit_leaf = 0, shaded_leaf = 0, sunlit_soil = 0, shaded_soil = 0, other = 0;  // other: sky or lost
-};
-
-struct BrfView {
-  ViewDirection view;
-  std::vector<BrfBand> bands;
-  ViewFractions fractions;
-};
-
-std::vector<BrfView> compute_brf(const Scene& scene, const RayCaster& caster, const OpticalTable& optics,
-                                 const RadiositySolution& solution, const Illumination& light,
-                                 const std::vector<ViewDirection>& views, const BrfSensorOptions& options,
-                                 Progress* progress = nullptr);
+// The BRF toward each view, from the radiance field of `solution` (any solver's). Shows progress.
+std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSolution& solution,
+                                 std::span<const ViewDirection> views, const BrfSensorOptions& options);
 
 }  // namespace sylva

@@ -14,14 +14,15 @@
 
 namespace sylva {
 
-RadianceImage render_radiance(const RadianceEvaluator& eval, const Tile& tile, double z_top, const ViewDirection& view,
-                              int width, int height) {
+RadianceImage render_radiance(const RadianceField& field, const ViewDirection& view, int width, int height) {
+  const Tile& tile = field.scene().geometry().tile();
+  const double z_top = field.z_top();
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw InputError(fmt::format("image size {} x {} pixels is outside [1, 16384]", width, height));
   RadianceImage img;
   img.width = width;
   img.height = height;
-  img.bands = eval.bands();
+  img.bands = field.bands();
   img.value.assign(std::size_t(width) * height * img.bands, 0.0f);
   const Vec3 v = view.direction();
   parallel_for_chunks(std::size_t(height), 1, [&](std::size_t begin, std::size_t end, std::size_t) {
@@ -32,7 +33,7 @@ RadianceImage render_radiance(const RadianceEvaluator& eval, const Tile& tile, d
         Ray r;
         r.direction = -v;
         r.origin = ground + v * ((z_top - ground.z) / v.z);
-        eval.evaluate(r, single, multiple);
+        field.evaluate(r, single, multiple);
         for (std::size_t b = 0; b < img.bands; ++b)
           img.value[(row * width + col) * img.bands + b] = float(single[b] + multiple[b]);
       }

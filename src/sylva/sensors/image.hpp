@@ -1,5 +1,5 @@
 #pragma once
-// Pictures of the scene: radiance images from the radiosity solution, seen from a direction over the
+// Pictures of the scene: radiance images from a solution's radiance field, seen from a direction over the
 // periodic tile (rays through a grid of ground points, parallel to the view: an orthorectified image
 // whose mean is the BRF), written as false-colour or true-colour PNG files.
 
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <sylva/sensors/radiance.hpp>
-#include <sylva/sensors/view.hpp>
+#include <sylva/radiative/view.hpp>
 
 namespace sylva {
 
@@ -21,9 +21,8 @@ struct RadianceImage {
   float at(int row, int col, std::size_t band) const { return value[(std::size_t(row) * width + col) * bands + band]; }
 };
 
-// One ray per pixel through the pixel centre on the ground plane z = 0, parallel to -view.
-RadianceImage render_radiance(const RadianceEvaluator& eval, const Tile& tile, double z_top, const ViewDirection& view,
-                              int width, int height);
+// One ray per pixel through the pixel centre on the ground plane z = 0, parallel to -view, over the tile.
+RadianceImage render_radiance(const RadianceField& field, const ViewDirection& view, int width, int height);
 
 // Writes one band as false colour (a perceptual blue-to-yellow ramp, 0 to the 99th percentile), or
 // three bands as true colour (same gain for all three, sRGB gamma). The file is written atomically.

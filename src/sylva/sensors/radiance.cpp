@@ -10,22 +10,32 @@
 
 namespace sylva {
 
-RadianceEvaluator::RadianceEvaluator(const Scene& scene, const RayCaster& caster, const OpticalTable& optics,
-                                     const RadiositySolution& solution, const Illumination& light, int gather_rays)
-    : m_scene(scene), m_caster(caster), m_sol(solution), m_optics(optics.resolve(scene)),
-      m_sun(light.sun_direction()), m_nb(optics.bands().size()), m_gather(gather_rays) {
+RadianceField::RadianceField(const RadiativeScene& scene, const RadiativeSolution& solution, int gather_rays)
+    : m_scene(scene), m_caster(scene.caster()), m_sol(solution), m_sun(scene.light().sun_direction()),
+      m_nb(scene.bands().size()), m_gather(gather_rays) {
   if (gather_rays < 0 || gather_rays > 4096)
     throw InputError(fmt::format("final gather rays {} is outside [0, 4096]", gather_rays));
+  SYLVA_CHECK(solution.patch_count == scene.geometry().patch_count() && solution.bands.size() == m_nb,
+              "a solution of {} patches and {} bands for a scene of {} and {}", solution.patch_count,
+              solution.bands.size(), scene.geometry().patch_count(), m_nb);
+  const std::size_t values = 2 * solution.patch_count * m_nb;
+  SYLVA_CHECK(solution.exitance.size() == values && solution.first_exitance.size() == values,
+              "a solution of {} side-band values with {} exitances and {} first exitances", values,
+              solution.exitance.size(), solution.first_exitance.size());
+  const Illumination& light = scene.light();
   for (std::size_t b = 0; b < m_nb; ++b) {
     m_sun_over_eh.push_back(light.sun_normal_irradiance(b) / light.horizontal(b));
     m_inv_eh.push_back(1.0 / light.horizontal(b));
     m_sky_over_eh.push_back(light.sky_irradiance(b) / light.horizontal(b));
   }
+  const Bounds box = scene.geometry().bounds();
+  m_z_top = box.empty() ? 1.0 : box.hi.z + 1.0;
 }
 
-void RadianceEvaluator::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
+void RadianceField::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
   // Cosine-weighted directions: each ray's share of the irradiance is pi L / m = B / m for a Lambertian
-  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi).
+  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi). A ray returned to the point
+  // (HitKind::returned, a porous facet) brings nothing: the light from there does not interact here.
   const Frame f = Frame::from_normal(n);
   const double w = 1.0 / m_gather;
   for (int k = 0; k < m_gather; ++k) {
@@ -40,7 +50,7 @@ void RadianceEvaluator::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, 
   }
 }
 
-RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng) const {
+RadianceSample RadianceField::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng) const {
   RadianceSample out;
   const Hit h = m_caster.intersect(ray);
   if (!h.hit()) {
@@ -48,7 +58,7 @@ RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> sin
     std::fill(multiple.begin(), multiple.end(), 0.0);
     return out;
   }
-  const ComponentOptics& c = *m_optics[m_scene.patch(h.patch).component];
+  const ComponentOptics& c = m_scene.optics_of(h.patch);
   out.patch = h.patch;
   out.kind = c.one_sided ? RadianceSample::Kind::soil : RadianceSample::Kind::leaf;
   // The side seen is the side the view ray arrived on; the sun lights it, or the other side.
@@ -63,19 +73,18 @@ RadianceSample RadianceEvaluator::evaluate(const Ray& ray, std::span<double> sin
   for (std::size_t b = 0; b < m_nb; ++b) {
     const double chi = sun_on_seen_side ? seen.reflectance[b] : other.transmittance[b];
     single[b] = lit ? m_sun_over_eh[b] * std::abs(cn) * chi : 0.0;
-    multiple[b] = (m_sol.exitance[idx + b] - m_sol.exitance_direct1[idx + b]) * m_inv_eh[b];
+    multiple[b] = (m_sol.exitance[idx + b] - m_sol.first_exitance[idx + b]) * m_inv_eh[b];
   }
   // A side whose rays come back to it (a porous facet) emits its light again, r = f / (1 - f) times what
   // it first scatters. The gather would need the share returned at the point, which a ray or two cannot
   // tell, so the solution's patch mean is used there; but the single scattering emitted again is the
   // point's own, not the patch's mean (it is where the light was scattered).
-  const std::size_t s_seen = 2 * std::size_t(h.patch) + (h.side == Side::back ? 1 : 0);
-  const bool re_emits = !m_sol.re_emission.empty() &&
-                        (m_sol.re_emission[s_seen] > 1 || m_sol.re_emission[s_seen ^ 1u] > 1);
+  const std::size_t s_seen = m_sol.side(h.patch, h.side);
+  const bool re_emits = m_sol.re_emits(s_seen) || m_sol.re_emits(s_seen ^ 1u);
   if (re_emits) {
     const double r = m_sol.re_emission[s_seen] - 1;
     for (std::size_t b = 0; b < m_nb; ++b)
-      multiple[b] = std::max(0.0, multiple[b] + r * (single[b] - m_sol.exitance_direct1[idx + b] * m_inv_eh[b]));
+      multiple[b] = std::max(0.0, multiple[b] + r * (single[b] - m_sol.first_exitance[idx + b] * m_inv_eh[b]));
   }
   if (m_gather > 0 && rng && !re_emits) {
     // B - B1 at the point: rho_s H_d(s) + tau H_d(-s), H_d the diffuse (sky and scattered) irradiance.

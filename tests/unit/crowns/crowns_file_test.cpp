@@ -7,10 +7,11 @@
 #include <sylva/crowns/crown.hpp>
 #include <sylva/experiment/experiment.hpp>
 
+#include "support/experiments.hpp"
+
 using namespace sylva;
 
 namespace {
-const bool quiet = (Progress::set_default_mode(ProgressMode::Quiet), true);
 
 std::string file(const std::string& crowns, const std::string& extra_materials = "") {
   return R"(bands:
@@ -38,14 +39,7 @@ const std::string good = R"(    - count: 30
       facets: [8, 16]
 )";
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_experiment(text, "simple.yaml");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& text) { return test::experiment_error(text, "simple.yaml"); }
 }  // namespace
 
 TEST(CrownsFile, BuildsTheStand) {
@@ -55,7 +49,7 @@ TEST(CrownsFile, BuildsTheStand) {
   EXPECT_EQ(set.size(), 30u);
   EXPECT_EQ(set.scheme, CrownScheme::porous);
   EXPECT_NEAR(set.leaf_area() / 729.0, 3.1, 1e-9);
-  EXPECT_EQ(x.scene.patch_count(), 30u * (2 * 128u + 6u) + 54u * 54u);  // two shells of 8 x 16 facets, a trunk
+  EXPECT_EQ(x.world.geometry().patch_count(), 30u * (2 * 128u + 6u) + 54u * 54u);  // two shells of 8 x 16 facets, a trunk
   EXPECT_NEAR(set.crowns()[0].envelope.shape().vertical, 2.25, 1e-12);
 }
 
@@ -78,10 +72,10 @@ TEST(CrownsFile, PaperSchemeLabelsForTheSun) {
 )";
   std::string crowns = good + "      scheme: paper\n";
   const Experiment x = parse_experiment(file(crowns, mats), "simple.yaml");
-  const auto shaded = x.scene.find_component("shaded_soil");
+  const auto shaded = x.world.geometry().find_component("shaded_soil");
   ASSERT_TRUE(shaded);
-  EXPECT_GT(x.scene.area(*shaded), 100.0);
-  EXPECT_GT(x.scene.area(*x.scene.find_component("absorbed_leaf")), 0.0);
+  EXPECT_GT(x.world.geometry().area(*shaded), 100.0);
+  EXPECT_GT(x.world.geometry().area(*x.world.geometry().find_component("absorbed_leaf")), 0.0);
   // Without the scheme's materials the file is refused, naming the component.
   EXPECT_NE(error_of(file(crowns)).find("transmitted_leaf"), std::string::npos) << error_of(file(crowns));
 }
@@ -124,7 +118,7 @@ TEST(CrownsFile, ShellsAreWholeAndForThePorousScheme) {
   const Experiment two = parse_experiment(file(good), "simple.yaml");
   EXPECT_EQ(two.scene_report.crowns->crowns()[0].inner.size(), 1u);  // porous: two shells by default
   const Experiment one = parse_experiment(file(good + "      shells: 1\n"), "simple.yaml");
-  EXPECT_EQ(one.scene.patch_count(), 30u * 134u + 54u * 54u);
+  EXPECT_EQ(one.world.geometry().patch_count(), 30u * 134u + 54u * 54u);
   std::string e = error_of(file(good + "      shells: 2.5\n"));
   EXPECT_NE(e.find("simple.yaml:18:"), std::string::npos) << e;
   EXPECT_NE(e.find("scene.crowns[0].shells: 2.5 is not a whole number"), std::string::npos) << e;
@@ -166,7 +160,7 @@ TEST(CrownsFile, FromPlantsKeepsTheWoodAndMeasuresTheClumping) {
   EXPECT_GT(c.wood_area, 0.05);
   EXPECT_GT(c.clumping, 0.2);
   EXPECT_LT(c.clumping, 1.0);  // an aspen's leaves are clumped on its shoots
-  const ComponentOptics* mix = x.optics.find("crown_foliage");
+  const ComponentOptics* mix = x.world.optics().find("crown_foliage");
   ASSERT_TRUE(mix);
   const double f = set.wood_share();
   EXPECT_NEAR(mix->front.reflectance[1], (1 - f) * 0.5143 + f * 0.5434, 1e-12);
@@ -180,7 +174,7 @@ TEST(CrownsFile, FromPlantsKeepsTheWoodAndMeasuresTheClumping) {
       parse_experiment(aspen_plot("      wood: false\n      measure_gaps: false\n", all_materials), "plot.yaml");
   EXPECT_EQ(plain.scene_report.crowns->crowns()[0].wood_area, 0.0);
   EXPECT_EQ(plain.scene_report.crowns->crowns()[0].clumping, 1.0);
-  EXPECT_FALSE(plain.optics.find("crown_foliage"));
+  EXPECT_FALSE(plain.world.optics().find("crown_foliage"));
 
   // The mixture needs the bark's optics, and says so.
   const std::string e =

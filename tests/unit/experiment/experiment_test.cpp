@@ -10,49 +10,22 @@
 
 #include <fmt/format.h>
 
+#include "support/experiments.hpp"
+
 using namespace sylva;
 
 namespace {
-const bool quiet = (Progress::set_default_mode(ProgressMode::Quiet), true);
-
-const char* base = R"(seed: 3
-bands:
-  - {name: red, nm: 671}
-  - {name: nir, nm: 867}
-materials:
-  leaf: {reflectance: [0.07, 0.51], transmittance: [0.03, 0.43]}
-  soil: {reflectance: [0.19, 0.56]}
-scene:
-  tile: [1.0, 1.0]
-  random_leaves: {lai: 1.0, size: 0.05, layer: [0.3, 1.0]}
-  ground: {facet: 0.25}
-sun: {zenith: 30, azimuth: 180}
-radiosity: {rays_per_side: 16}
-sensor: {zenith: {from: -60, to: 60, step: 30}, rays: 256}
-)";
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_experiment(text, "x.yaml");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  return s.replace(p, from.size(), to);
-}
+using test::replace_once;
+const char* const base = test::small_canopy_yaml;
+std::string error_of(const std::string& text) { return test::experiment_error(text); }
 }  // namespace
 
 TEST(Experiment, ParsesTheSketchOfTheDocs) {
   const Experiment x = parse_experiment(base, "x.yaml");
   EXPECT_EQ(x.seed, 3u);
   EXPECT_EQ(x.bands.size(), 2u);
-  EXPECT_TRUE(x.optics.find("soil")->one_sided);  // the ground's material is one-sided
-  EXPECT_FALSE(x.optics.find("leaf")->one_sided);
+  EXPECT_TRUE(x.world.optics().find("soil")->one_sided);  // the ground's material is one-sided
+  EXPECT_FALSE(x.world.optics().find("leaf")->one_sided);
   EXPECT_EQ(x.views.size(), 5u);
   EXPECT_EQ(x.views[0].vaa_deg, 0.0);  // forward: opposite the sun's azimuth
   EXPECT_EQ(x.views[4].vaa_deg, 180.0);
@@ -61,39 +34,39 @@ TEST(Experiment, ParsesTheSketchOfTheDocs) {
 }
 
 TEST(Experiment, BadInputNamesFileLineKeyAndValue) {
-  EXPECT_EQ(error_of(replace(base, "sun: {zenith: 30", "sun: {zenit: 30")),
+  EXPECT_EQ(error_of(replace_once(base, "sun: {zenith: 30", "sun: {zenit: 30")),
             "x.yaml:12:7: unknown key 'sun.zenit' in sun (did you mean 'zenith'? known keys: zenith, azimuth, irradiance)");
-  EXPECT_EQ(error_of(replace(base, "[0.07, 0.51], trans", "[0.07, 1.3], trans")),
+  EXPECT_EQ(error_of(replace_once(base, "[0.07, 0.51], trans", "[0.07, 1.3], trans")),
             "x.yaml:6:23: materials.leaf.reflectance[1] = 1.3 (nir (867 nm)) is outside [0, 1]");
-  EXPECT_EQ(error_of(replace(base, "transmittance: [0.03, 0.43]", "transmittance: [0.03, 0.53]")),
+  EXPECT_EQ(error_of(replace_once(base, "transmittance: [0.03, 0.43]", "transmittance: [0.03, 0.53]")),
             "x.yaml:6:9: materials.leaf: component 'leaf', band nir (867 nm): front reflectance 0.51 + transmittance 0.53 = "
             "1.04 is above 1");
-  EXPECT_EQ(error_of(replace(base, "soil: {reflectance: [0.19, 0.56]}", "soil: {reflectance: [0.19]}")),
+  EXPECT_EQ(error_of(replace_once(base, "soil: {reflectance: [0.19, 0.56]}", "soil: {reflectance: [0.19]}")),
             "x.yaml:7:23: materials.soil.reflectance: has 1 values for 2 bands (red, nir)");
-  EXPECT_EQ(error_of(replace(base, "zenith: 30", "zenith: 95")), "x.yaml:12:15: sun.zenith: 95 is outside [0, 89]");
-  EXPECT_EQ(error_of(replace(base, "to: 60", "to: 90")), "x.yaml:14:34: sensor.zenith.to: 90 is outside [-89.9, 89.9]");
-  EXPECT_EQ(error_of(replace(base, "  soil: {reflectance: [0.19, 0.56]}\n", "")),
+  EXPECT_EQ(error_of(replace_once(base, "zenith: 30", "zenith: 95")), "x.yaml:12:15: sun.zenith: 95 is outside [0, 89]");
+  EXPECT_EQ(error_of(replace_once(base, "to: 60", "to: 90")), "x.yaml:14:34: sensor.zenith.to: 90 is outside [-89.9, 89.9]");
+  EXPECT_EQ(error_of(replace_once(base, "  soil: {reflectance: [0.19, 0.56]}\n", "")),
             "component 'soil' of the scene has no optical properties (defined: leaf)");
-  EXPECT_EQ(error_of(replace(base, "{name: nir, nm: 867}", "{name: red, nm: 867}")),
+  EXPECT_EQ(error_of(replace_once(base, "{name: nir, nm: 867}", "{name: red, nm: 867}")),
             "x.yaml:3:3: band 1: the name 'red' is used twice");
-  EXPECT_EQ(error_of(replace(base, "{reflectance: [0.19, 0.56]}", "{kind: glass, reflectance: [0.19, 0.56]}")),
+  EXPECT_EQ(error_of(replace_once(base, "{reflectance: [0.19, 0.56]}", "{kind: glass, reflectance: [0.19, 0.56]}")),
             "x.yaml:7:16: materials.soil.kind: 'glass' is not one of leaf, opaque, ground");
-  EXPECT_EQ(error_of(replace(base, "seed: 3", "seed: three")), "x.yaml:1:7: seed: expected a whole number, found 'three'");
+  EXPECT_EQ(error_of(replace_once(base, "seed: 3", "seed: three")), "x.yaml:1:7: seed: expected a whole number, found 'three'");
   // Keys that only another kind of material reads.
-  EXPECT_EQ(error_of(replace(base, "soil: {reflectance: [0.19, 0.56]}",
+  EXPECT_EQ(error_of(replace_once(base, "soil: {reflectance: [0.19, 0.56]}",
                              "soil: {kind: opaque, reflectance: [0.19, 0.56], back_transmittance: [0.1, 0.1]}")),
             "x.yaml:7:71: materials.soil.back_transmittance: a opaque material transmits nothing; use kind: leaf");
-  EXPECT_EQ(error_of(replace(base, "soil: {reflectance: [0.19, 0.56]}",
+  EXPECT_EQ(error_of(replace_once(base, "soil: {reflectance: [0.19, 0.56]}",
                              "soil: {reflectance: [0.19, 0.56], back_reflectance: [0.1, 0.1]}")),
             "x.yaml:7:55: materials.soil.back_reflectance: a ground material is one-sided (its back is black); use kind: "
             "opaque for two sides");
 }
 
 TEST(Experiment, EveryUnknownKeyIsReportedAtOnce) {
-  std::string text = replace(base, "sun: {zenith: 30", "sun: {zenit: 30");
-  text = replace(text, "rays: 256}", "rays: 256, ray: 3}");
-  text = replace(text, "ground: {facet: 0.25}", "ground: {facet: 0.25, fcet: 1}");
-  text = replace(text, "seed: 3", "seed: 3\nsed: 4");
+  std::string text = replace_once(base, "sun: {zenith: 30", "sun: {zenit: 30");
+  text = replace_once(text, "rays: 256}", "rays: 256, ray: 3}");
+  text = replace_once(text, "ground: {facet: 0.25}", "ground: {facet: 0.25, fcet: 1}");
+  text = replace_once(text, "seed: 3", "seed: 3\nsed: 4");
   EXPECT_EQ(error_of(text),
             "x.yaml:2:1: unknown key 'sed' in the file (did you mean 'seed'? known keys: sweep, seed, bands, sun, sky, "
             "radiosity, solver, photon, sensor, images, scene, materials)\n"
@@ -101,15 +74,14 @@ TEST(Experiment, EveryUnknownKeyIsReportedAtOnce) {
             "x.yaml:15:60: unknown key 'sensor.ray' in sensor (did you mean 'rays'? known keys: type, fov, distance, rays, "
             "batches, final_gather, hemisphere, plane, zenith)");
   // The settings are checked before the scene is built, the scene's own keys after.
-  EXPECT_EQ(error_of(replace(base, "ground: {facet: 0.25}", "ground: {facet: 0.25, fcet: 1}")),
+  EXPECT_EQ(error_of(replace_once(base, "ground: {facet: 0.25}", "ground: {facet: 0.25, fcet: 1}")),
             "x.yaml:11:25: unknown key 'scene.ground.fcet' in scene.ground (did you mean 'facet'? known keys: facet, z, "
             "component)");
 }
 
 TEST(Experiment, RunWritesEveryOutputAndRefusesToOverwrite) {
   namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / ("sylva_run_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const fs::path out = test::fresh_temp_dir("run") / "out";
   const Experiment x = parse_experiment(base, "x.yaml");
   const RunResult r = run_experiment(x, {out, false});
   for (const char* f : {"brf.csv", "fractions.csv", "energy.csv", "patches.csv", "scene.ply", "brf.png", "brf.svg", "run.json"})
@@ -129,15 +101,13 @@ TEST(Experiment, RunWritesEveryOutputAndRefusesToOverwrite) {
   }
   // Same file and seed: the same numbers.
   const RunResult again = run_experiment(x, {out, true});
-  for (std::size_t v = 0; v < r.brf.size(); ++v) EXPECT_EQ(r.brf[v].bands[1].brf, again.brf[v].bands[1].brf);
-  fs::remove_all(out);
+  for (std::size_t v = 0; v < r.primary().brf.size(); ++v) EXPECT_EQ(r.primary().brf[v].bands[1].brf, again.primary().brf[v].bands[1].brf);
+  fs::remove_all(out.parent_path());
 }
 
 TEST(Sweep, RunsEveryCombinationAndReusesTheScene) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("sylva_sweep_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_temp_dir("sweep");
   const std::string text = std::string(base) + "sweep:\n  scene.random_leaves.lai: [0.5, 1.0]\n  sun.zenith: [20, 30, 60]\n";
   std::ofstream(dir / "s.yaml") << text;
   const auto axes = read_sweep(dir / "s.yaml");
@@ -155,7 +125,7 @@ TEST(Sweep, RunsEveryCombinationAndReusesTheScene) {
   int matched = 0;
   for (; std::getline(in, line);) {
     if (line.rfind("1.0,30,nir,867,-60,", 0) != 0) continue;
-    EXPECT_NE(line.find(fmt::format(",{:.6f},", single.brf[0].bands[1].brf)), std::string::npos) << line;
+    EXPECT_NE(line.find(fmt::format(",{:.6f},", single.primary().brf[0].bands[1].brf)), std::string::npos) << line;
     ++matched;
   }
   EXPECT_EQ(matched, 1);

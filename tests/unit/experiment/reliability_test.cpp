@@ -19,50 +19,30 @@
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/experiment/run.hpp>
 
+#include "support/experiments.hpp"
+
 using namespace sylva;
 namespace fs = std::filesystem;
 
 namespace {
-const bool quiet = (Progress::set_default_mode(ProgressMode::Quiet), true);
+using test::replace_once;
 
-const char* base = R"(bands:
-  - {name: red, nm: 671}
-  - {name: nir, nm: 867}
-materials:
-  leaf: {reflectance: [0.07, 0.51], transmittance: [0.03, 0.43]}
-  soil: {reflectance: [0.19, 0.56]}
-scene:
-  tile: [1.0, 1.0]
-  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}
-  ground: {facet: 0.25}
-sun: {zenith: 30, azimuth: 180, irradiance: [1, 1]}
-radiosity: {rays_per_side: 16}
-sensor: {zenith: {from: -60, to: 60, step: 30}, rays: 256}
-)";
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  return s.replace(p, from.size(), to);
-}
+// The small canopy with 40 leaves, a unit sun and no seed line.
+const std::string base = replace_once(
+    replace_once(replace_once(test::small_canopy_yaml, "seed: 3\n", ""), "lai: 1.0,", "count: 40,"), "azimuth: 180}",
+    "azimuth: 180, irradiance: [1, 1]}");
 
 std::string error_of(const std::string& text, const std::string& name = "x.yaml") {
-  try {
-    parse_experiment(text, name);
-  } catch (const InternalError& e) {
-    return std::string("internal error: ") + e.what();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_of([&] {
+    try {
+      parse_experiment(text, name);
+    } catch (const InternalError& e) {
+      throw InputError(std::string("internal error: ") + e.what());
+    }
+  });
 }
 
-fs::path temp_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / fmt::format("sylva_{}_{}", tag, ::getpid());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& tag) { return test::fresh_temp_dir(tag); }
 
 struct Reliability : ::testing::Test {
   void TearDown() override {
@@ -73,38 +53,38 @@ struct Reliability : ::testing::Test {
 }  // namespace
 
 TEST_F(Reliability, ListsOfTheWrongLengthNameTheKey) {
-  EXPECT_EQ(error_of(replace(base, "irradiance: [1, 1]", "irradiance: [1]")),
+  EXPECT_EQ(error_of(replace_once(base, "irradiance: [1, 1]", "irradiance: [1]")),
             "x.yaml:11:45: sun.irradiance: expected 2 numbers, found 1");
-  EXPECT_EQ(error_of(replace(base, "transmittance: [0.03, 0.43]", "transmittance: [0.03, 0.43, 0.2]")),
+  EXPECT_EQ(error_of(replace_once(base, "transmittance: [0.03, 0.43]", "transmittance: [0.03, 0.43, 0.2]")),
             "x.yaml:5:52: materials.leaf.transmittance: has 3 values for 2 bands (red, nir)");
-  EXPECT_EQ(error_of(replace(base, "layer: [0.3, 1.0]", "layer: [0.3]")),
+  EXPECT_EQ(error_of(replace_once(base, "layer: [0.3, 1.0]", "layer: [0.3]")),
             "x.yaml:9:49: scene.random_leaves.layer: expected 2 numbers, found 1");
 }
 
 TEST_F(Reliability, NegativeSizesNameTheKeyAndValue) {
-  EXPECT_EQ(error_of(replace(base, "size: 0.05", "size: -0.05")),
+  EXPECT_EQ(error_of(replace_once(base, "size: 0.05", "size: -0.05")),
             "x.yaml:9:36: scene.random_leaves.size: -0.05 is outside [1e-06, 1000]");
-  EXPECT_EQ(error_of(replace(base, "count: 40", "count: -40")), "x.yaml:9:26: scene.random_leaves.count: -40 is outside [0, 10^8]");
-  EXPECT_EQ(error_of(replace(base, "layer: [0.3, 1.0]", "layer: [1.0, 0.3]")),
+  EXPECT_EQ(error_of(replace_once(base, "count: 40", "count: -40")), "x.yaml:9:26: scene.random_leaves.count: -40 is outside [0, 10^8]");
+  EXPECT_EQ(error_of(replace_once(base, "layer: [0.3, 1.0]", "layer: [1.0, 0.3]")),
             "x.yaml:9:49: scene.random_leaves.layer: [1, 0.3] m is empty");
-  EXPECT_EQ(error_of(replace(base, "rays: 256", "rays: -256")), "x.yaml:13:55: sensor.rays: -256 is outside [16, 67108864]");
+  EXPECT_EQ(error_of(replace_once(base, "rays: 256", "rays: -256")), "x.yaml:13:55: sensor.rays: -256 is outside [16, 67108864]");
 }
 
 TEST_F(Reliability, NonFiniteNumbersAreRefused) {
-  EXPECT_EQ(error_of(replace(base, "zenith: 30", "zenith: .nan")), "x.yaml:11:15: sun.zenith: .nan is not a finite number");
-  EXPECT_EQ(error_of(replace(base, "size: 0.05", "size: .inf")), "x.yaml:9:36: scene.random_leaves.size: .inf is not a finite number");
-  EXPECT_EQ(error_of(replace(base, "[0.07, 0.51]", "[0.07, .nan]")),
+  EXPECT_EQ(error_of(replace_once(base, "zenith: 30", "zenith: .nan")), "x.yaml:11:15: sun.zenith: .nan is not a finite number");
+  EXPECT_EQ(error_of(replace_once(base, "size: 0.05", "size: .inf")), "x.yaml:9:36: scene.random_leaves.size: .inf is not a finite number");
+  EXPECT_EQ(error_of(replace_once(base, "[0.07, 0.51]", "[0.07, .nan]")),
             "x.yaml:5:30: materials.leaf.reflectance[1]: expected a number, found '.nan'");
 }
 
 TEST_F(Reliability, PlantPositionsThatAreNotNumbers) {
-  const std::string grass = replace(base, "  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}\n",
+  const std::string grass = replace_once(base, "  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}\n",
                                     "  understory:\n    - {model: grass, positions: [[0, x]]}\n");
   EXPECT_EQ(error_of(grass), "x.yaml:10:38: scene.understory[0].positions[0][1]: expected a number, found 'x'");
 }
 
 TEST_F(Reliability, AMeshThatIsNotARegularFileIsRefused) {
-  const std::string mesh = replace(base, "  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}\n",
+  const std::string mesh = replace_once(base, "  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}\n",
                                    "  mesh: {file: /dev/zero}\n");
   EXPECT_EQ(error_of(mesh), "cannot read '/dev/zero': not a regular file");
 }
@@ -115,7 +95,7 @@ TEST_F(Reliability, ATwoGigabyteMeshIsRefusedUpFront) {
     std::ofstream(dir / "big.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   }
   fs::resize_file(dir / "big.obj", 2ull << 30);  // sparse: no disk space used
-  const std::string mesh = replace(base, "  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}\n",
+  const std::string mesh = replace_once(base, "  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}\n",
                                    "  mesh: {file: big.obj}\n");
   set_memory_cap(1ull << 30);
   const std::string e = error_of(mesh, (dir / "x.yaml").string());
@@ -127,12 +107,12 @@ TEST_F(Reliability, ATwoGigabyteMeshIsRefusedUpFront) {
 
 TEST_F(Reliability, AHugeGroundIsRefusedBeforeItIsBuilt) {
   set_memory_cap(256u << 20);
-  const std::string e = error_of(replace(base, "tile: [1.0, 1.0]", "tile: [1000, 1000]"));
+  const std::string e = error_of(replace_once(base, "tile: [1.0, 1.0]", "tile: [1000, 1000]"));
   EXPECT_EQ(e, "a ground of 4000 x 4000 facets of 0.25 m needs about 8.9 GB of memory, more than the cap of 256.0 MB (--max-memory)");
 }
 
 TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
-  const Experiment x = parse_experiment(replace(base, "rays_per_side: 16", "rays_per_side: 65025"), "x.yaml");
+  const Experiment x = parse_experiment(replace_once(base, "rays_per_side: 16", "rays_per_side: 65025"), "x.yaml");
   const RunEstimate est = estimate_run(x);
   // 40 leaves + 16 ground facets, two sides each, 65025 rays per side, a 4-byte target and list entry per ray.
   EXPECT_EQ(est.form_factor_rays, 2u * 56 * 65025);

@@ -7,18 +7,11 @@
 #include <sylva/core/error.hpp>
 #include <sylva/lsystem/lsystem.hpp>
 
+#include "support/fixtures.hpp"
+
 namespace sylva::lsystem::test {
 
-// The message of the sylva error fn throws, or "no error".
-template <typename Fn>
-std::string error_of(Fn&& fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using ::sylva::test::error_of;
 
 inline Grammar grammar(const std::string& text, const ParseOptions& options = {}) {
   return parse_grammar(text, "t.lsys", options);

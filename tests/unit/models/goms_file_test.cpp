@@ -10,6 +10,8 @@
 #include <sylva/core/error.hpp>
 #include <sylva/models/goms_file.hpp>
 
+#include "support/fixtures.hpp"
+
 using namespace sylva;
 
 namespace {
@@ -29,22 +31,13 @@ const char* const base_text =
     "    - {name: visible, rc: 0.09, rg: 0.10, rz: 0.015}\n"
     "    - {name: nir, rc: 0.46, rg: 0.15, rz: 0.05}\n";
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  if (at == std::string::npos) throw std::logic_error("test text lacks '" + from + "'");
-  return text.replace(at, from.size(), to);
-}
+using test::replace_once;
 
 std::string error_of(const std::string& text) {
-  try {
-    load_goms_string(text, "g.yaml");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_of([&] { load_goms_string(text, "g.yaml"); });
 }
 
-std::string error_of(const std::string& from, const std::string& to) { return error_of(replace(base_text, from, to)); }
+std::string error_of(const std::string& from, const std::string& to) { return error_of(replace_once(base_text, from, to)); }
 
 }  // namespace
 

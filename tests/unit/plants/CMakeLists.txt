@@ -1,1 +1,1 @@
-sylva_test(plants_test lad_test.cpp)
+sylva_test(plants_test to_crowns_test.cpp)

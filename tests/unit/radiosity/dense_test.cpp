@@ -14,11 +14,12 @@
 #include <sylva/radiosity/dense.hpp>
 #include <sylva/radiosity/solver.hpp>
 
+#include "support/fixtures.hpp"
+
 using namespace sylva;
 
 namespace {
 
-const bool quiet = (Progress::set_default_mode(ProgressMode::Quiet), true);
 
 // 300 disc leaves (LAI 2.4) over 16 soil facets, Table 1 optics of the aspen study, sun and sky: 316 patches.
 const char* const scene_text =
@@ -38,7 +39,7 @@ sky: {diffuse_fraction: 0.2}
 // 1 / (1 - albedo) < 3 orders' worth: a relative difference near 2e-7 at most; 1e-6 leaves a margin.
 constexpr double float_tolerance = 1e-6;
 
-void expect_same(const RadiositySolution& a, const RadiositySolution& b, double rel) {
+void expect_same(const RadiativeSolution& a, const RadiativeSolution& b, double rel) {
   ASSERT_EQ(a.irradiance.size(), b.irradiance.size());
   double worst = 0;
   for (std::size_t i = 0; i < a.irradiance.size(); ++i) {
@@ -55,8 +56,8 @@ void expect_same(const RadiositySolution& a, const RadiositySolution& b, double 
   }
 }
 
-void expect_closes(const RadiositySolution& r, double rel) {
-  ASSERT_TRUE(r.converged);
+void expect_closes(const RadiativeSolution& r, double rel) {
+  ASSERT_TRUE(r.radiosity && r.radiosity->converged);
   for (std::size_t k = 0; k < r.bands.size(); ++k) {
     EXPECT_NEAR(r.energy.closure(k), 0.0, rel * r.energy.incident[k]) << k;
     EXPECT_LT(r.energy.unconverged[k], 1e-5 * r.energy.incident[k]) << k;
@@ -65,56 +66,56 @@ void expect_closes(const RadiositySolution& r, double rel) {
 
 struct Fixture {
   Experiment x = parse_experiment(std::string(scene_text), "dense.yaml");
-  std::unique_ptr<RayCaster> rc = make_ray_caster(x.scene);
+  const Scene& scene = x.world.geometry();
 };
 
 }  // namespace
 
 TEST(DenseRadiosity, JacobiGivesTheHitListSolutionPerSideAndBand) {
   Fixture f;
-  ASSERT_GT(f.x.scene.patch_count(), 300u);
-  RadiositySolver lists(f.x.scene, *f.rc, f.x.radiosity);
-  DenseRadiositySolver dense(f.x.scene, *f.rc, f.x.radiosity, DenseIteration::jacobi);
-  const RadiositySolution a = lists.solve(f.x.optics, f.x.light);
-  const RadiositySolution b = dense.solve(f.x.optics, f.x.light);
+  ASSERT_GT(f.scene.patch_count(), 300u);
+  RadiositySolver lists(f.x.radiosity);
+  DenseRadiositySolver dense(f.x.radiosity, DenseIteration::jacobi);
+  const RadiativeSolution a = lists.solve(f.x.world);
+  const RadiativeSolution b = dense.solve(f.x.world);
   // The same orders of scattering, stopped by the same rule.
-  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.radiosity->iterations, b.radiosity->iterations);
   expect_same(a, b, float_tolerance);
   for (std::size_t i = 0; i < a.direct_irradiance.size(); ++i) {
     ASSERT_EQ(a.direct_irradiance[i], b.direct_irradiance[i]);
-    ASSERT_NEAR(a.exitance_direct1[i], b.exitance_direct1[i], 1e-15);
+    ASSERT_NEAR(a.first_exitance[i], b.first_exitance[i], 1e-15);
   }
   for (std::size_t k = 0; k < 4; ++k)
     EXPECT_NEAR(a.energy.incident[k], b.energy.incident[k], 1e-12 * a.energy.incident[k]);
   expect_closes(a, 1e-12);
   // The float entries break the hit lists' exact conservation by their rounding only.
   expect_closes(b, float_tolerance);
-  EXPECT_EQ(b.form_factor_bytes, 4 * f.x.scene.patch_count() * f.x.scene.patch_count() * sizeof(float));
+  EXPECT_EQ(b.radiosity->form_factor_bytes, 4 * f.scene.patch_count() * f.scene.patch_count() * sizeof(float));
 }
 
 TEST(DenseRadiosity, GaussSeidelConvergesToTheSameSolutionInFewerSweeps) {
   Fixture f;
   RadiosityOptions o = f.x.radiosity;
   o.tolerance = 1e-11;  // both close to the fixed point, so that the iterations' different truncations vanish
-  RadiositySolver lists(f.x.scene, *f.rc, o);
-  DenseRadiositySolver dense(f.x.scene, *f.rc, o, DenseIteration::gauss_seidel);
-  const RadiositySolution a = lists.solve(f.x.optics, f.x.light);
-  const RadiositySolution b = dense.solve(f.x.optics, f.x.light);
-  EXPECT_LT(b.iterations, a.iterations);
+  RadiositySolver lists(o);
+  DenseRadiositySolver dense(o, DenseIteration::gauss_seidel);
+  const RadiativeSolution a = lists.solve(f.x.world);
+  const RadiativeSolution b = dense.solve(f.x.world);
+  EXPECT_LT(b.radiosity->iterations, a.radiosity->iterations);
   expect_same(a, b, float_tolerance);
   expect_closes(b, float_tolerance);
 }
 
 TEST(DenseRadiosity, MatrixHoldsTheHitListViewFactorsAndConservesRays) {
   Fixture f;
-  RadiositySolver lists(f.x.scene, *f.rc, f.x.radiosity);
-  DenseRadiositySolver dense(f.x.scene, *f.rc, f.x.radiosity);
-  lists.solve(f.x.optics, f.x.light);
-  dense.solve(f.x.optics, f.x.light);
+  RadiositySolver lists(f.x.radiosity);
+  DenseRadiositySolver dense(f.x.radiosity);
+  lists.solve(f.x.world);
+  dense.solve(f.x.world);
   const FormFactors& ff = *lists.form_factors();
   const std::size_t sides = dense.side_count();
   ASSERT_EQ(sides, ff.side_count());
-  auto area = [&](std::size_t s) { return f.x.scene.patch(PatchId(s / 2)).area; };
+  auto area = [&](std::size_t s) { return f.scene.patch(PatchId(s / 2)).area; };
   std::size_t nonzero = 0;
   for (std::size_t i = 0; i < sides; ++i) {
     // Column i, weighted back to fluxes, is where side i's rays went: every ray that did not reach the sky or
@@ -155,19 +156,20 @@ TEST(DenseRadiosity, TooLargeAMatrixIsALimitErrorWithItsEstimate) {
     EXPECT_NE(m.find("PB"), std::string::npos) << m;
   }
 
-  // With a cap of 1 MB the 316-patch scene (1.5 MB of matrix, 1.8 MB with its hit lists) is refused by the
-  // constructor, before any ray is cast.
+  // With a cap of 1 MB the 316-patch scene (1.5 MB of matrix, 1.8 MB with its hit lists) is refused by
+  // solve(), before any ray is cast.
   Fixture f;
   set_memory_cap(1 << 20);
   try {
-    DenseRadiositySolver dense(f.x.scene, *f.rc, f.x.radiosity);
+    DenseRadiositySolver dense(f.x.radiosity);
+    dense.solve(f.x.world);
     FAIL() << "no LimitError";
   } catch (const LimitError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find(fmt::format("dense view-factor matrix of {} patches", f.x.scene.patch_count())), std::string::npos)
+    EXPECT_NE(m.find(fmt::format("dense view-factor matrix of {} patches", f.scene.patch_count())), std::string::npos)
         << m;
     EXPECT_NE(m.find("more than the cap of 1.0 MB (--max-memory)"), std::string::npos) << m;
   }
   set_memory_cap(64 << 20);
-  EXPECT_NO_THROW(DenseRadiositySolver(f.x.scene, *f.rc, f.x.radiosity));
+  EXPECT_NO_THROW(DenseRadiositySolver(f.x.radiosity).solve(f.x.world));
 }

@@ -8,15 +8,13 @@
 #include <sylva/scene/mesh_io.hpp>
 #include <sylva/scene/random_canopy.hpp>
 
+#include "support/fixtures.hpp"
+
 using namespace sylva;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path temp_dir() {
-  fs::path d = fs::temp_directory_path() / ("sylva_mesh_io_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return test::fresh_temp_dir("mesh_io"); }
 
 std::string obj_error(const std::string& text) {
   Scene s;

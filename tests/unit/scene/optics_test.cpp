@@ -4,19 +4,14 @@
 #include <sylva/scene/optics.hpp>
 #include <sylva/scene/scene.hpp>
 
+#include "support/fixtures.hpp"
+
 using namespace sylva;
 
 namespace {
-BandSet paper_bands() { return BandSet({{"blue", 446, {}}, {"green", 557, {}}, {"red", 671, {}}, {"nir", 867, {}}}); }
+using test::paper_bands;
 
-std::string error_of(auto&& fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 }  // namespace
 
 TEST(Optics, AcceptsThePapersTable1) {

@@ -9,17 +9,12 @@
 #include <sylva/scene/random_canopy.hpp>
 #include <sylva/scene/scene.hpp>
 
+#include "support/fixtures.hpp"
+
 using namespace sylva;
 
 namespace {
-std::string error_of(auto&& fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 }  // namespace
 
 TEST(Scene, TriangleAreaAndNormal) {

@@ -219,6 +219,182 @@ void for_each_image(const Tile& t, const Vec3& lo, const Vec3& hi, Fn&& fn) {
     }
 }
 
+// The steps of make_segment_caster, each adding one kind of geometry to the caster's scene.
+
+void attach(Caster& c, RTCGeometry g, unsigned id) {
+  rtcCommitGeometry(g);
+  rtcAttachGeometryByID(c.scene, g, id);
+  rtcReleaseGeometry(g);
+  c.check("building geometry");
+}
+
+// The scene's triangles as one mesh sharing the scene's vertices.
+void add_triangles(Caster& c, const Scene& s) {
+  const auto verts = s.vertices();
+  const auto tris = s.triangles();
+  if (tris.empty()) return;
+  RTCGeometry g = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), verts.size()));
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    vb[3 * i] = verts[i].x;
+    vb[3 * i + 1] = verts[i].y;
+    vb[3 * i + 2] = verts[i].z;
+  }
+  auto* ib = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tris.size()));
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) ib[3 * i + k] = tris[i].v[k];
+  attach(c, g, geom_triangles);
+  c.primitives += tris.size();
+}
+
+// The images, in the neighbouring tiles, of the triangles that cross the tile walls: a mesh of their own
+// vertices, shifted by whole tiles.
+void add_triangle_images(Caster& c, const Scene& s) {
+  const Tile& tile = s.tile();
+  const auto verts = s.vertices();
+  const auto tris = s.triangles();
+  for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    Vec3 lo(verts[tris[t].v[0]]), hi = lo;
+    for (int k = 1; k < 3; ++k) {
+      lo = min(lo, Vec3(verts[tris[t].v[k]]));
+      hi = max(hi, Vec3(verts[tris[t].v[k]]));
+    }
+    for_each_image(tile, lo, hi, [&](int i, int j) { c.ghost_triangles.push_back({t, std::int16_t(i), std::int16_t(j)}); });
+  }
+  if (c.ghost_triangles.empty()) return;
+  const std::size_t n = c.ghost_triangles.size();
+  RTCGeometry g = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+  auto* ib = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+  for (std::size_t k = 0; k < n; ++k) {
+    const Ghost& gh = c.ghost_triangles[k];
+    const float ox = float(gh.dx * tile.size_x()), oy = float(gh.dy * tile.size_y());
+    for (int m = 0; m < 3; ++m) {
+      const Vec3f& v = verts[tris[gh.source].v[m]];
+      vb[9 * k + 3 * m] = v.x + ox;
+      vb[9 * k + 3 * m + 1] = v.y + oy;
+      vb[9 * k + 3 * m + 2] = v.z;
+      ib[3 * k + m] = unsigned(3 * k + m);
+    }
+  }
+  attach(c, g, geom_ghost_triangles);
+  c.primitives += n;
+}
+
+// A disc placed in the scene: the disc and its shift in metres.
+struct Placed {
+  const Disc& d;
+  double ox, oy;
+};
+
+// Disc geometry of n discs, disc_at(k) giving the k-th as Placed; `local` is subtracted from every centre
+// (a cloud's own frame).
+template <typename DiscAt>
+RTCGeometry disc_geometry(Caster& c, std::size_t n, DiscAt&& disc_at, const Vec3& local) {
+  RTCGeometry g = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_ORIENTED_DISC_POINT);
+  auto* vb = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), n));
+  auto* nb = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), n));
+  for (std::size_t k = 0; k < n; ++k) {
+    const Placed p = disc_at(k);
+    vb[4 * k] = float(double(p.d.centre.x) + p.ox - local.x);
+    vb[4 * k + 1] = float(double(p.d.centre.y) + p.oy - local.y);
+    vb[4 * k + 2] = float(double(p.d.centre.z) - local.z);
+    vb[4 * k + 3] = p.d.radius;
+    nb[3 * k] = p.d.normal.x;
+    nb[3 * k + 1] = p.d.normal.y;
+    nb[3 * k + 2] = p.d.normal.z;
+  }
+  return g;
+}
+
+// The discs outside instanced clouds, one by one, and in a periodic scene their images across the walls.
+void add_discs(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud_ok, bool periodic) {
+  const auto discs = s.discs();
+  std::vector<std::uint8_t> in_cloud(discs.size(), 0);
+  for (std::size_t k = 0; k < cloud_ok.size(); ++k)
+    if (cloud_ok[k]) {
+      const Scene::DiscCloud& cl = s.disc_clouds()[k];
+      std::fill_n(in_cloud.begin() + cl.first_disc, std::size_t(cl.leaves) * cl.origins.size(), std::uint8_t(1));
+    }
+  for (std::uint32_t k = 0; k < discs.size(); ++k)
+    if (!in_cloud[k]) c.flat_discs.push_back(k);
+
+  if (!c.flat_discs.empty()) {
+    attach(c, disc_geometry(c, c.flat_discs.size(), [&](std::size_t k) { return Placed{discs[c.flat_discs[k]], 0.0, 0.0}; }, Vec3{}),
+           geom_discs);
+    c.primitives += c.flat_discs.size();
+  }
+  if (!periodic) return;
+  const Tile& tile = s.tile();
+  for (std::uint32_t k : c.flat_discs) {
+    const Disc& d = discs[k];
+    const Vec3 n(d.normal);
+    const double r = d.radius;
+    const Vec3 e{r * std::sqrt(std::max(0.0, 1 - n.x * n.x)), r * std::sqrt(std::max(0.0, 1 - n.y * n.y)), 0.0};
+    for_each_image(tile, Vec3(d.centre) - e, Vec3(d.centre) + e,
+                   [&](int i, int j) { c.ghost_discs.push_back({k, std::int16_t(i), std::int16_t(j)}); });
+  }
+  if (c.ghost_discs.empty()) return;
+  attach(c, disc_geometry(c, c.ghost_discs.size(), [&](std::size_t k) {
+    const Ghost& gh = c.ghost_discs[k];
+    return Placed{discs[gh.source], gh.dx * tile.size_x(), gh.dy * tile.size_y()};
+  }, Vec3{}), geom_ghost_discs);
+  c.primitives += c.ghost_discs.size();
+}
+
+// Each instanceable cloud: one Embree scene of its leaves in its own frame, instanced at every position
+// and, in a periodic scene, at the images of the positions whose leaves cross the tile walls.
+void add_clouds(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud_ok, bool periodic) {
+  const Tile& tile = s.tile();
+  const auto discs = s.discs();
+  unsigned next_geom = geom_first_instance;
+  for (std::size_t k = 0; k < cloud_ok.size(); ++k) {
+    if (!cloud_ok[k]) continue;
+    const Scene::DiscCloud& cl = s.disc_clouds()[k];
+    RTCScene cs = rtcNewScene(c.device);
+    rtcSetSceneFlags(cs, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    rtcSetSceneBuildQuality(cs, RTC_BUILD_QUALITY_HIGH);
+    c.cloud_scenes.push_back(cs);
+    const Vec3 o0 = cl.origins[0];
+    RTCGeometry g = disc_geometry(c, cl.leaves, [&](std::size_t j) { return Placed{discs[cl.first_disc + j], 0.0, 0.0}; }, o0);
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(cs, g, 0);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(cs);
+    c.check("building a leaf cloud");
+    const double big = std::numeric_limits<double>::infinity();
+    Vec3 lo{big, big, big}, hi{-big, -big, -big};
+    for (std::uint32_t j = 0; j < cl.leaves; ++j) {
+      const Disc& d = discs[cl.first_disc + j];
+      const Vec3 r{d.radius, d.radius, d.radius};
+      lo = min(lo, Vec3(d.centre) - r - o0);
+      hi = max(hi, Vec3(d.centre) + r - o0);
+    }
+    for (std::size_t m = 0; m < cl.origins.size(); ++m) {
+      const Vec3 at = cl.origins[m];
+      auto place = [&](int i, int j) {
+        RTCGeometry inst = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(inst, cs);
+        // Column-major 3x4 affine map: a translation to the position (and its image).
+        const float xfm[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, float(at.x + i * tile.size_x()), float(at.y + j * tile.size_y()),
+                               float(at.z)};
+        rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+        attach(c, inst, next_geom++);
+        c.cloud_instances.push_back({cl.first_disc + std::uint32_t(m) * cl.leaves, std::int16_t(i), std::int16_t(j)});
+        c.primitives += cl.leaves;
+      };
+      place(0, 0);
+      if (periodic) for_each_image(tile, lo + at, hi + at, place);
+    }
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic) {
@@ -237,166 +413,12 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
   c->patch_planar.resize(s.patch_count());
   for (std::size_t i = 0; i < s.patch_count(); ++i) c->patch_planar[i] = s.patch(PatchId(i)).planar() ? 1 : 0;
 
-  const Tile& tile = s.tile();
-  const auto verts = s.vertices();
-  const auto tris = s.triangles();
-  const auto discs = s.discs();
-
-  auto attach = [&](RTCGeometry g, unsigned id) {
-    rtcCommitGeometry(g);
-    rtcAttachGeometryByID(c->scene, g, id);
-    rtcReleaseGeometry(g);
-    c->check("building geometry");
-  };
-
-  if (!tris.empty()) {
-    RTCGeometry g = rtcNewGeometry(c->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vb = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), verts.size()));
-    for (std::size_t i = 0; i < verts.size(); ++i) {
-      vb[3 * i] = verts[i].x;
-      vb[3 * i + 1] = verts[i].y;
-      vb[3 * i + 2] = verts[i].z;
-    }
-    auto* ib = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tris.size()));
-    for (std::size_t i = 0; i < tris.size(); ++i)
-      for (int k = 0; k < 3; ++k) ib[3 * i + k] = tris[i].v[k];
-    attach(g, geom_triangles);
-    c->primitives += tris.size();
-  }
-
-  if (periodic && !tris.empty()) {
-    for (std::uint32_t t = 0; t < tris.size(); ++t) {
-      Vec3 lo(verts[tris[t].v[0]]), hi = lo;
-      for (int k = 1; k < 3; ++k) {
-        lo = min(lo, Vec3(verts[tris[t].v[k]]));
-        hi = max(hi, Vec3(verts[tris[t].v[k]]));
-      }
-      for_each_image(tile, lo, hi, [&](int i, int j) { c->ghost_triangles.push_back({t, std::int16_t(i), std::int16_t(j)}); });
-    }
-    if (!c->ghost_triangles.empty()) {
-      const std::size_t n = c->ghost_triangles.size();
-      RTCGeometry g = rtcNewGeometry(c->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vb = static_cast<float*>(
-          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
-      auto* ib = static_cast<unsigned*>(
-          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
-      for (std::size_t k = 0; k < n; ++k) {
-        const Ghost& gh = c->ghost_triangles[k];
-        const float ox = float(gh.dx * tile.size_x()), oy = float(gh.dy * tile.size_y());
-        for (int m = 0; m < 3; ++m) {
-          const Vec3f& v = verts[tris[gh.source].v[m]];
-          vb[9 * k + 3 * m] = v.x + ox;
-          vb[9 * k + 3 * m + 1] = v.y + oy;
-          vb[9 * k + 3 * m + 2] = v.z;
-          ib[3 * k + m] = unsigned(3 * k + m);
-        }
-      }
-      attach(g, geom_ghost_triangles);
-      c->primitives += n;
-    }
-  }
-
+  add_triangles(*c, s);
+  if (periodic) add_triangle_images(*c, s);
   // Discs of clouds that are still exact copies go in once, as instances; all others one by one.
   const std::vector<std::uint8_t> cloud_ok = instanceable(s);
-  std::vector<std::uint8_t> in_cloud(discs.size(), 0);
-  for (std::size_t k = 0; k < cloud_ok.size(); ++k)
-    if (cloud_ok[k]) {
-      const Scene::DiscCloud& cl = s.disc_clouds()[k];
-      std::fill_n(in_cloud.begin() + cl.first_disc, std::size_t(cl.leaves) * cl.origins.size(), std::uint8_t(1));
-    }
-  for (std::uint32_t k = 0; k < discs.size(); ++k)
-    if (!in_cloud[k]) c->flat_discs.push_back(k);
-
-  // Disc geometry from a list of (disc, shift) pairs; `local` subtracts an origin (a cloud's own frame).
-  auto disc_geometry = [&](std::size_t n, auto&& disc_at, const Vec3& local) {
-    RTCGeometry g = rtcNewGeometry(c->device, RTC_GEOMETRY_TYPE_ORIENTED_DISC_POINT);
-    auto* vb = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), n));
-    auto* nb = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_NORMAL, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), n));
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto [d, ox, oy] = disc_at(k);
-      vb[4 * k] = float(double(d.centre.x) + ox - local.x);
-      vb[4 * k + 1] = float(double(d.centre.y) + oy - local.y);
-      vb[4 * k + 2] = float(double(d.centre.z) - local.z);
-      vb[4 * k + 3] = d.radius;
-      nb[3 * k] = d.normal.x;
-      nb[3 * k + 1] = d.normal.y;
-      nb[3 * k + 2] = d.normal.z;
-    }
-    return g;
-  };
-  struct Placed {
-    const Disc& d;
-    double ox, oy;
-  };
-  if (!c->flat_discs.empty()) {
-    attach(disc_geometry(c->flat_discs.size(), [&](std::size_t k) { return Placed{discs[c->flat_discs[k]], 0.0, 0.0}; }, Vec3{}),
-           geom_discs);
-    c->primitives += c->flat_discs.size();
-  }
-  if (periodic) {
-    for (std::uint32_t k : c->flat_discs) {
-      const Disc& d = discs[k];
-      const Vec3 n(d.normal);
-      const double r = d.radius;
-      const Vec3 e{r * std::sqrt(std::max(0.0, 1 - n.x * n.x)), r * std::sqrt(std::max(0.0, 1 - n.y * n.y)), 0.0};
-      for_each_image(tile, Vec3(d.centre) - e, Vec3(d.centre) + e,
-                     [&](int i, int j) { c->ghost_discs.push_back({k, std::int16_t(i), std::int16_t(j)}); });
-    }
-    if (!c->ghost_discs.empty()) {
-      attach(disc_geometry(c->ghost_discs.size(), [&](std::size_t k) {
-        const Ghost& gh = c->ghost_discs[k];
-        return Placed{discs[gh.source], gh.dx * tile.size_x(), gh.dy * tile.size_y()};
-      }, Vec3{}), geom_ghost_discs);
-      c->primitives += c->ghost_discs.size();
-    }
-  }
-
-  // Each cloud: one Embree scene of its leaves in its own frame, instanced at every position and, in a
-  // periodic scene, at the images of the positions whose leaves cross the tile walls.
-  unsigned next_geom = geom_first_instance;
-  for (std::size_t k = 0; k < cloud_ok.size(); ++k) {
-    if (!cloud_ok[k]) continue;
-    const Scene::DiscCloud& cl = s.disc_clouds()[k];
-    RTCScene cs = rtcNewScene(c->device);
-    rtcSetSceneFlags(cs, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-    rtcSetSceneBuildQuality(cs, RTC_BUILD_QUALITY_HIGH);
-    c->cloud_scenes.push_back(cs);
-    const Vec3 o0 = cl.origins[0];
-    RTCGeometry g = disc_geometry(cl.leaves, [&](std::size_t j) { return Placed{discs[cl.first_disc + j], 0.0, 0.0}; }, o0);
-    rtcCommitGeometry(g);
-    rtcAttachGeometryByID(cs, g, 0);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(cs);
-    c->check("building a leaf cloud");
-    const double big = std::numeric_limits<double>::infinity();
-    Vec3 lo{big, big, big}, hi{-big, -big, -big};
-    for (std::uint32_t j = 0; j < cl.leaves; ++j) {
-      const Disc& d = discs[cl.first_disc + j];
-      const Vec3 r{d.radius, d.radius, d.radius};
-      lo = min(lo, Vec3(d.centre) - r - o0);
-      hi = max(hi, Vec3(d.centre) + r - o0);
-    }
-    for (std::size_t m = 0; m < cl.origins.size(); ++m) {
-      const Vec3 at = cl.origins[m];
-      auto place = [&](int i, int j) {
-        RTCGeometry inst = rtcNewGeometry(c->device, RTC_GEOMETRY_TYPE_INSTANCE);
-        rtcSetGeometryInstancedScene(inst, cs);
-        // Column-major 3x4 affine map: a translation to the position (and its image).
-        const float xfm[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, float(at.x + i * tile.size_x()), float(at.y + j * tile.size_y()),
-                               float(at.z)};
-        rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
-        attach(inst, next_geom++);
-        c->cloud_instances.push_back({cl.first_disc + std::uint32_t(m) * cl.leaves, std::int16_t(i), std::int16_t(j)});
-        c->primitives += cl.leaves;
-      };
-      place(0, 0);
-      if (periodic) for_each_image(tile, lo + at, hi + at, place);
-    }
-  }
+  add_discs(*c, s, cloud_ok, periodic);
+  add_clouds(*c, s, cloud_ok, periodic);
 
   rtcCommitScene(c->scene);
   c->check("building the acceleration structure");

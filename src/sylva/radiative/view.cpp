@@ -1,4 +1,4 @@
-#include <sylva/sensors/view.hpp>
+#include <sylva/radiative/view.hpp>
 
 #include <cmath>
 

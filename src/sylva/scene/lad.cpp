@@ -1,4 +1,4 @@
-#include <sylva/plants/lad.hpp>
+#include <sylva/scene/lad.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include <sylva/radiosity/illumination.hpp>
+#include <sylva/radiative/illumination.hpp>
 
 #include <cmath>
 

@@ -4,9 +4,11 @@
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/error.hpp>
-#include <sylva/plants/lad.hpp>
+#include <sylva/scene/lad.hpp>
 #include <sylva/plants/structure.hpp>
 #include <sylva/scene/random_canopy.hpp>
+
+#include "support/fixtures.hpp"
 
 using namespace sylva;
 using Kind = LeafAngleDistribution::Kind;
@@ -71,14 +73,7 @@ TEST(Lad, EllipsoidalFromMeanAngle) {
 }
 
 TEST(Lad, BadParametersAreRefused) {
-  auto msg = [](auto&& fn) {
-    try {
-      fn();
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto msg = [](auto&& fn) { return test::error_of(fn); };
   EXPECT_EQ(msg([] { LeafAngleDistribution::named("droopy"); }).substr(0, 45), "'droopy' is not a leaf angle distribution (pl");
   EXPECT_EQ(msg([] { LeafAngleDistribution::beta(0, 2); }), "beta LAD parameters (0, 2) must be positive");
   EXPECT_EQ(msg([] { LeafAngleDistribution::histogram({1, -1}); }), "LAD histogram bin 1 = -1 is negative");

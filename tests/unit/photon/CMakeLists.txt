@@ -1,0 +1,1 @@
+sylva_test(photon_test photon_options_test.cpp photon_solution_test.cpp)

@@ -1,0 +1,105 @@
+// The radiance field reads a solution's documented fields, whichever solver made it: a flat soil with a
+// solution written by hand.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include <sylva/core/error.hpp>
+#include <sylva/sensors/image.hpp>
+#include <sylva/sensors/radiance.hpp>
+
+#include "sensor_fixture.hpp"
+
+using namespace sylva;
+using namespace sylva::test;
+
+namespace {
+Ray down_at(const RadianceField& f, double x, double y) {
+  Ray r;
+  r.origin = {x, y, f.z_top()};
+  r.direction = {0, 0, -1};
+  return r;
+}
+}  // namespace
+
+TEST(RadianceField, SingleScatteringIsTheSunOnTheSeenPointAndMultipleTheSolutionsRest) {
+  const RadiativeScene world = flat_soil();
+  // Exitances a solver would not give (B - B1 = 0.25 of E_h): the field must pass them on as they are.
+  const RadiativeSolution sol = uniform_solution(world, 0.4, 0.15);
+  const RadianceField field(world, sol);  // both must outlive the field
+  std::array<double, 1> single{}, multiple{};
+  const RadianceSample s = field.evaluate(down_at(field, 0.3, -0.7), single, multiple);
+  EXPECT_EQ(s.kind, RadianceSample::Kind::soil);
+  EXPECT_TRUE(s.sunlit);
+  EXPECT_NE(s.patch, no_patch);
+  // Sun only: E_sun cos(theta_s) = E_h, so the single scattering of a flat Lambertian soil is rho exactly.
+  EXPECT_NEAR(single[0], soil_rho, 1e-12);
+  EXPECT_NEAR(multiple[0], 0.4 - 0.15, 1e-12);
+}
+
+TEST(RadianceField, TheSkyShareIsNotSingleScatteringOfTheSun) {
+  const RadiativeScene world = flat_soil(0.25);
+  const RadiativeSolution sol = uniform_solution(world, 0.3, 0.3 * 0.75);
+  const RadianceField field(world, sol);
+  std::array<double, 1> single{}, multiple{};
+  field.evaluate(down_at(field, 0, 0), single, multiple);
+  EXPECT_NEAR(single[0], soil_rho * 0.75, 1e-12);  // the sun's share of E_h, scattered once
+  EXPECT_NEAR(multiple[0], soil_rho * 0.25, 1e-12);
+}
+
+TEST(RadianceField, ARayThatMissesEverythingBringsNothing) {
+  const RadiativeScene world = flat_soil();
+  const RadiativeSolution sol = uniform_solution(world, 0.4, 0.15);
+  const RadianceField field(world, sol);
+  Ray up;
+  up.origin = {0, 0, field.z_top()};
+  up.direction = {0, 0, 1};
+  std::array<double, 1> single{1}, multiple{1};
+  const RadianceSample s = field.evaluate(up, single, multiple);
+  EXPECT_EQ(s.kind, RadianceSample::Kind::none);
+  EXPECT_FALSE(s.sunlit);
+  EXPECT_EQ(single[0], 0.0);
+  EXPECT_EQ(multiple[0], 0.0);
+}
+
+TEST(RadianceField, AFinalGatherOverAUniformFieldGivesItsExitance) {
+  // Every side leaves B = 0.3 and the sky is black: a gather at the soil sees B from the other soil
+  // facets (none above it) or the black sky, so what it gathers is rho times the sky's share, zero here.
+  const RadiativeScene world = flat_soil();
+  const RadiativeSolution sol = uniform_solution(world, 0.3, 0.3);
+  const RadianceField field(world, sol, 64);
+  Rng rng(7);
+  std::array<double, 1> single{}, multiple{};
+  field.evaluate(down_at(field, 0.1, 0.2), single, multiple, &rng);
+  EXPECT_NEAR(single[0], soil_rho, 1e-12);
+  EXPECT_EQ(multiple[0], 0.0);
+}
+
+TEST(RadianceField, BadGatherCountsAndForeignSolutionsAreRefused) {
+  const RadiativeScene world = flat_soil();
+  const RadiativeSolution sol = uniform_solution(world, 0.3, 0.3);
+  EXPECT_EQ(error_of([&] { RadianceField(world, sol, 5000); }), "final gather rays 5000 is outside [0, 4096]");
+  EXPECT_EQ(error_of([&] { RadianceField(world, sol, -1); }), "final gather rays -1 is outside [0, 4096]");
+  RadiativeSolution other = sol;
+  other.patch_count += 1;
+  EXPECT_NE(error_of([&] { RadianceField(world, other); }).find("a solution of 17 patches and 1 bands for a scene of 16 and 1"),
+            std::string::npos);
+  RadiativeSolution partial = sol;
+  partial.first_exitance.clear();
+  EXPECT_NE(error_of([&] { RadianceField(world, partial); }).find("with 32 exitances and 0 first exitances"),
+            std::string::npos);
+}
+
+TEST(RadianceImage, EveryPixelOfAFlatSoilHasItsRadiance) {
+  const RadiativeScene world = flat_soil();
+  const RadiativeSolution sol = uniform_solution(world, 0.4, 0.15);
+  const RadianceField field(world, sol);
+  const RadianceImage img = render_radiance(field, {20, 90}, 12, 8);
+  ASSERT_EQ(img.width, 12);
+  ASSERT_EQ(img.height, 8);
+  ASSERT_EQ(img.value.size(), 12u * 8u);
+  for (int r = 0; r < img.height; ++r)
+    for (int c = 0; c < img.width; ++c) EXPECT_NEAR(img.at(r, c, 0), soil_rho + 0.25, 1e-6) << r << " " << c;
+}

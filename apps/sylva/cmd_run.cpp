@@ -45,10 +45,10 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
                   const Experiment& x = *loaded;
                   if (!global.quiet) {
                     for (const auto& l : x.scene_report.lines) fmt::print(stderr, "{}\n", l);
-                    fmt::print(stderr, "scene: {} patches, {} bands, {} views\n", x.world.geometry().patch_count(), x.bands.size(),
+                    fmt::print(stderr, "scene: {} patches, {} bands, {} views\n", x.world.elements().patches, x.bands.size(),
                                x.views.size());
                   }
-                  fmt::print("{}\n", estimate_run(x).summary(x.world.geometry().patch_count()));
+                  fmt::print("{}\n", estimate_run(x).summary(x.world.elements()));
                   r = run_experiment(x, {args->out, args->force});
                 });
             const Experiment& x = *loaded;
@@ -64,6 +64,7 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
               fmt::print("  {:<8} albedo {:.4f}\n", x.bands[b].name, s.energy.albedo(b));
             fmt::print("BRF: {} views x {} bands, {:.2f} s; total {:.2f} s\n", x.views.size(), x.bands.size(),
                        r.primary().seconds_brf, r.seconds_total);
+            for (const std::string& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
             fmt::print("wrote {} files in {}\n", r.files.size(), args->out);
           }};
 }

@@ -151,6 +151,9 @@ py::dict patch_dict(const Experiment& x, const RadiativeSolution& sol) {
   d["irradiance"] = h;
   d["absorbed"] = absorbed;
   d["sunlit_fraction"] = to_array<double>(sol.sunlit);
+  std::vector<std::int64_t> patch(static_cast<std::size_t>(n));
+  for (std::size_t e = 0; e < patch.size(); ++e) patch[e] = world.elements().patch_of(PatchId(e));
+  d["patch"] = to_array<std::int64_t>(patch);
   if (sol.radiosity) {
     d["exitance"] = per_side(sol.exitance, sol.patch_count, sol.bands.size());
     d["direct_irradiance"] = per_side(sol.direct_irradiance, sol.patch_count, sol.bands.size());

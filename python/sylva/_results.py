@@ -108,7 +108,9 @@ class PatchResults(_BandIndexed):
     area in the sun, [0, 1]; absorbed: (patches, bands), W, both sides. For the radiosity solver also
     exitance B (patches, 2, bands), W/m^2, and direct_irradiance E_dir (patches, 2, bands), W/m^2 from
     the unscattered sun. Geometry: component (patches,) ids into `components`, area_m2, normal (unit,
-    toward the front), centroid (m), plant and organ (-1 when none).
+    toward the front), centroid (m), plant and organ (-1 when none). Rows are the scene's elements: a
+    patch larger than the element size (radiosity.element_size) is split, and `patch` (rows,) gives the
+    input patch (as in patches.csv, which sums its elements) of every row.
     """
 
     band: list
@@ -124,6 +126,7 @@ class PatchResults(_BandIndexed):
     absorbed: np.ndarray
     exitance: Optional[np.ndarray] = None
     direct_irradiance: Optional[np.ndarray] = None
+    patch: Optional[np.ndarray] = None
 
     def __len__(self) -> int:
         return len(self.area_m2)

@@ -43,10 +43,12 @@ RunEstimate estimate_run(const Experiment& x) {
   return e;
 }
 
-std::string RunEstimate::summary(std::size_t patches) const {
+std::string RunEstimate::summary(const ElementMap& elements) const {
   std::string rays = fmt::format("{} rays", Progress::human(double(total_rays())));
   if (photons) rays += fmt::format(", {} photons", Progress::human(double(photons)));
-  return fmt::format("estimate: {} patches, {} of memory (scene {}, form factors {}, solution {}), {}", patches,
+  const std::string patches = elements.split() ? fmt::format("{} patches ({} elements)", elements.patches, elements.elements())
+                                               : fmt::format("{} patches", elements.patches);
+  return fmt::format("estimate: {}, {} of memory (scene {}, form factors {}, solution {}), {}", patches,
                      format_bytes(total_bytes()), format_bytes(scene_bytes), format_bytes(form_factor_bytes),
                      format_bytes(solution_bytes + photon_bytes), rays);
 }
@@ -54,7 +56,7 @@ std::string RunEstimate::summary(std::size_t patches) const {
 void check_run_memory(const Experiment& x) {
   const RunEstimate e = estimate_run(x);
   check_memory(e.total_bytes(), fmt::format("the run ({}; form factors {} for {} patch sides x {} rays)",
-                                            e.summary(x.world.geometry().patch_count()), format_bytes(e.form_factor_bytes),
+                                            e.summary(x.world.elements()), format_bytes(e.form_factor_bytes),
                                             2 * x.world.geometry().patch_count(), x.radiosity.form_factors.rays_per_side));
 }
 

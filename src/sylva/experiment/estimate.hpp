@@ -21,7 +21,7 @@ struct RunEstimate {
   std::uint64_t total_bytes() const { return scene_bytes + form_factor_bytes + solution_bytes + photon_bytes; }
   std::uint64_t total_rays() const { return form_factor_rays + sun_rays + brf_rays; }
   // "estimate: 12000 patches, 120.3 MB of memory (form factors 95.0 MB), 2.1M rays"
-  std::string summary(std::size_t patches) const;
+  std::string summary(const ElementMap& elements) const;
 };
 
 RunEstimate estimate_run(const Experiment& experiment);

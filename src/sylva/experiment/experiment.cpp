@@ -159,6 +159,10 @@ void read_solvers(YamlMap& top, Experiment& x) {
     x.radiosity.sun_samples = int(r.get_number_or("sun_samples", 16, 1, 1 << 20));
     x.radiosity.tolerance = r.get_number_or("tolerance", 1e-6, 1e-12, 0.1);
     x.radiosity.max_iterations = int(r.get_number_or("max_iterations", 10000, 1, 1e7));
+    x.replicates = int(r.get_number_or("replicates", 1, 1, 64));
+    const std::string size = r.has("element_size") ? r.get<std::string>("element_size") : "auto";
+    if (size == "off") x.element_size = 0;
+    else if (size != "auto") x.element_size = r.get_number_or("element_size", 0, 1e-4, 1e4);
   }
   const std::string solver = top.get_or<std::string>("solver", "radiosity");
   if (solver == "radiosity") x.solver = SolverKind::radiosity;
@@ -211,6 +215,31 @@ void read_images(YamlMap& top, Experiment& x) {
   }
 }
 
+// Large patches split into elements (crown facets and trunks stay whole: their crown knows them by id).
+ElementMap split_into_elements(Scene& scene, const OpticalTable& optics, Experiment& x) {
+  // Leaves: the components that transmit light.
+  const auto is_leaf = [&](ComponentId c) {
+    const ComponentOptics* o = optics.find(scene.component_name(c));
+    if (!o || o->one_sided) return false;
+    for (double t : o->front.transmittance)
+      if (t > 0) return true;
+    return false;
+  };
+  x.element_size_m = x.element_size < 0 ? auto_element_size(scene, is_leaf) : x.element_size;
+  std::vector<std::uint8_t> in_crown;
+  if (const CrownSet* crowns = x.scene_report.crowns.get()) {
+    in_crown.assign(scene.patch_count(), 0);
+    for (const Crown& c : crowns->crowns()) {
+      std::fill(in_crown.begin() + c.first_facet, in_crown.begin() + c.end_facet, std::uint8_t(1));
+      std::fill(in_crown.begin() + c.first_trunk, in_crown.begin() + c.end_trunk, std::uint8_t(1));
+    }
+  }
+  const auto outside_crowns = [&in_crown](PatchId p) { return in_crown.empty() || !in_crown[p]; };
+  ElementMap map = make_elements(scene, x.element_size_m, outside_crowns);
+  if (map.split()) x.scene_report.lines.push_back(describe_elements(map, x.element_size_m));
+  return map;
+}
+
 // The scene, then the materials (the ground the scene has decides their default kinds), then what the
 // crowns add to both; the radiative scene of all of it.
 RadiativeScene read_world(YamlMap& top, Experiment& x, const Illumination& light) {
@@ -221,7 +250,8 @@ RadiativeScene read_world(YamlMap& top, Experiment& x, const Illumination& light
   for (const std::string& key : materials.keys()) optics.add(read_material(materials.map(key), key, x.bands, key == ground));
   add_crown_optics(x.scene_report, optics);
   finish_crowns(scene, x.scene_report, light, x.seed);  // the paper scheme's labels depend on the sun
-  return RadiativeScene(std::move(scene), std::move(optics), light, x.scene_report.crowns, x.seed);
+  ElementMap elements = split_into_elements(scene, optics, x);
+  return RadiativeScene(std::move(scene), std::move(optics), light, x.scene_report.crowns, x.seed, std::move(elements));
 }
 
 }  // namespace

@@ -40,6 +40,12 @@ struct Experiment {
   RadiativeScene world;
   SolverKind solver = SolverKind::radiosity;
   RadiosityOptions radiosity;
+  // radiosity.element_size: patches larger than this (m, squared) are split into elements for every
+  // solver (scene/elements.hpp); < 0: automatic (auto_element_size), 0: off. element_size_m is the size used.
+  double element_size = -1, element_size_m = 0;
+  // radiosity.replicates: independent radiosity solutions (form factors, sunlit fractions and sensor from
+  // other streams) whose spread is the BRF's standard error; 1: the sensor's error alone.
+  int replicates = 1;
   PhotonOptions photon;
   BrfSensorOptions sensor;
   std::vector<ViewDirection> views;

@@ -13,6 +13,8 @@
 #include <sylva/experiment/plot.hpp>
 #include <sylva/photon/compare.hpp>
 #include <sylva/radiative/patch_results.hpp>
+#include <sylva/radiative/replicates.hpp>
+#include <sylva/radiative/sun_check.hpp>
 #include <sylva/sensors/image.hpp>
 #include <sylva/version_info.hpp>
 
@@ -196,7 +198,8 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   nlohmann::ordered_json j;
   j["sylva"] = {{"version", SYLVA_VERSION_STRING}, {"git", SYLVA_GIT_REVISION}};
   j["experiment"] = {{"file", x.path.string()}, {"seed", x.seed}, {"text", x.source}};
-  j["scene"] = {{"patches", scene.patch_count()}, {"triangles", scene.triangles().size()}, {"discs", scene.discs().size()},
+  j["scene"] = {{"patches", x.world.elements().patches}, {"elements", scene.patch_count()},
+                {"element_size_m", x.element_size_m}, {"triangles", scene.triangles().size()}, {"discs", scene.discs().size()},
                 {"tile_m", {scene.tile().x0, scene.tile().x1, scene.tile().y0, scene.tile().y1}}, {"notes", x.scene_report.lines}};
   nlohmann::ordered_json area;
   for (std::size_t c = 0; c < scene.components().size(); ++c) area[scene.components()[c]] = scene.area_index(ComponentId(c));
@@ -210,7 +213,7 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   }
   const RadiosityReport r = res.primary().solution.radiosity.value_or(RadiosityReport{});
   if (res.primary().solution.radiosity)
-    j["radiosity"] = {{"rays_per_side", r.rays_per_side}, {"form_factor_rays", r.form_factor_rays},
+    j["radiosity"] = {{"replicates", x.replicates}, {"rays_per_side", r.rays_per_side}, {"form_factor_rays", r.form_factor_rays},
                       {"sun_rays", r.sun_rays}, {"iterations", r.iterations}, {"converged", r.converged},
                       {"residual", r.residual}, {"form_factor_bytes", r.form_factor_bytes}};
   j["sensor"] = {{"projection", x.sensor.projection == Projection::orthographic ? "orthographic" : "perspective"},
@@ -218,6 +221,7 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors}, {"sunlit", r.seconds_sun},
                    {"iteration", r.seconds_iteration}, {"brf", res.primary().seconds_brf}, {"total", res.seconds_total}};
   j["threads"] = thread_count();
+  j["warnings"] = res.warnings;
   nlohmann::ordered_json files = nlohmann::json::array();
   for (const auto& f : res.files) files.push_back(f.filename().string());
   j["files"] = files;
@@ -239,19 +243,51 @@ std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& x) {
   return out;
 }
 
-SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
+namespace {
+
+SolverRun sense(Solver& solver, const std::vector<ViewDirection>& views, const BrfSensorOptions& sensor,
+                const RadiativeScene& scene) {
   const auto t0 = Clock::now();
   SolverRun run;
-  run.solution = solver.solve(scene, x.views);
+  run.solution = solver.solve(scene, views);
   if (!run.solution.brf_estimates.empty()) {
     run.brf = run.solution.brf_estimates;
     run.seconds_brf = since(t0);
     return run;
   }
   const auto t1 = Clock::now();
-  run.brf = compute_brf(scene, run.solution, x.views, x.sensor);
+  run.brf = compute_brf(scene, run.solution, views, sensor);
   run.seconds_brf = since(t1);
   return run;
+}
+
+}  // namespace
+
+SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
+  SolverRun first = sense(solver, x.views, x.sensor, scene);
+  if (x.replicates < 2 || !first.solution.radiosity) return first;
+  // Replicates 1 .. R - 1 from other streams; the mean solution and the BRF spread over all R.
+  std::vector<RadiativeSolution> solutions;
+  std::vector<std::vector<BrfView>> brf;
+  double seconds_brf = first.seconds_brf;
+  solutions.push_back(std::move(first.solution));
+  brf.push_back(std::move(first.brf));
+  for (int r = 1; r < x.replicates; ++r) {
+    RadiosityOptions o = x.radiosity;
+    o.form_factors.seed = replicate_seed(x.radiosity.form_factors.seed, r);
+    BrfSensorOptions so = x.sensor;
+    so.seed = replicate_seed(x.sensor.seed, r);
+    RadiositySolver replicate(o);
+    SolverRun run = sense(replicate, x.views, so, scene);
+    seconds_brf += run.seconds_brf;
+    solutions.push_back(std::move(run.solution));
+    brf.push_back(std::move(run.brf));
+  }
+  SolverRun out;
+  out.solution = mean_solution(solutions);
+  out.brf = combine_brf(brf);
+  out.seconds_brf = seconds_brf;
+  return out;
 }
 
 std::string brf_csv_header(const std::string& prefix) {
@@ -322,6 +358,10 @@ RunResult run_experiment(const Experiment& x, const RunOptions& o) {
   x.world.caster();  // the acceleration structure, built now so that its time counts as the scene's
   res.seconds_scene = since(t0);
   for (const auto& solver : make_solvers(x)) res.runs.push_back(solve_and_sense(*solver, x, x.world));
+  if (res.primary().solution.radiosity) {
+    const SunFluxCheck sun = check_sun_flux(x.world, res.primary().solution, 0.005, 1 << 16, x.seed);
+    if (!sun.warning.empty()) res.warnings.push_back(sun.warning);
+  }
 
   OutputWriter out(x, o, res);
   out.tables(res.primary(), "", true);

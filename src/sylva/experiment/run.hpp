@@ -35,6 +35,7 @@ struct RunResult {
   std::vector<SolverRun> runs;
   double seconds_total = 0, seconds_scene = 0;
   std::vector<std::filesystem::path> files;  // written
+  std::vector<std::string> warnings;          // in the run summary and run.json (radiative/sun_check.hpp)
 
   // Whose tables are brf.csv, energy.csv and patches.csv.
   const SolverRun& primary() const { return runs.front(); }

@@ -8,6 +8,8 @@ add_library(sylva_radiative
   radiative_scene.cpp
   solution.cpp
   patch_results.cpp
+  sun_check.cpp
+  replicates.cpp
 )
 target_link_libraries(sylva_radiative PUBLIC sylva::crowns sylva::raycast sylva::scene sylva::core PRIVATE sylva_warnings)
 add_library(sylva::radiative ALIAS sylva_radiative)

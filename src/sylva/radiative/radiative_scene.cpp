@@ -2,17 +2,24 @@
 
 #include <mutex>
 
+#include <sylva/core/error.hpp>
 #include <sylva/crowns/porous_caster.hpp>
 
 namespace sylva {
 
 struct RadiativeScene::Geometry {
   Geometry() = default;
-  Geometry(Scene s, std::shared_ptr<const CrownSet> c, std::uint64_t sd) : scene(std::move(s)), crowns(std::move(c)), seed(sd) {}
+  Geometry(Scene s, std::shared_ptr<const CrownSet> c, std::uint64_t sd, ElementMap e)
+      : scene(std::move(s)), crowns(std::move(c)), seed(sd), elements(std::move(e)) {
+    if (elements.patches == 0) elements = ElementMap::identity(scene.patch_count());
+    SYLVA_CHECK(elements.elements() == scene.patch_count(), "an element map of {} elements for a scene of {} patches",
+                elements.elements(), scene.patch_count());
+  }
 
   Scene scene;
   std::shared_ptr<const CrownSet> crowns;
   std::uint64_t seed = 1;
+  ElementMap elements;
   std::once_flag built;
   std::unique_ptr<RayCaster> caster;
 
@@ -26,8 +33,8 @@ struct RadiativeScene::Geometry {
 RadiativeScene::RadiativeScene() : m_geometry(std::make_shared<Geometry>()) {}
 
 RadiativeScene::RadiativeScene(Scene geometry, OpticalTable optics, Illumination light,
-                               std::shared_ptr<const CrownSet> crowns, std::uint64_t seed)
-    : RadiativeScene(std::make_shared<Geometry>(std::move(geometry), std::move(crowns), seed), std::move(optics),
+                               std::shared_ptr<const CrownSet> crowns, std::uint64_t seed, ElementMap elements)
+    : RadiativeScene(std::make_shared<Geometry>(std::move(geometry), std::move(crowns), seed, std::move(elements)), std::move(optics),
                      std::move(light)) {}
 
 RadiativeScene::RadiativeScene(std::shared_ptr<Geometry> geometry, OpticalTable optics, Illumination light)
@@ -41,6 +48,7 @@ RadiativeScene RadiativeScene::with_sources(OpticalTable optics, Illumination li
 }
 
 const Scene& RadiativeScene::geometry() const { return m_geometry->scene; }
+const ElementMap& RadiativeScene::elements() const { return m_geometry->elements; }
 const CrownSet* RadiativeScene::crowns() const { return m_geometry->crowns.get(); }
 bool RadiativeScene::has_porous_crowns() const { return m_geometry->porous(); }
 std::uint64_t RadiativeScene::seed() const { return m_geometry->seed; }

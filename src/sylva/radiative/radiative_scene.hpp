@@ -20,6 +20,7 @@
 #include <sylva/crowns/crown.hpp>
 #include <sylva/radiative/illumination.hpp>
 #include <sylva/raycast/ray_caster.hpp>
+#include <sylva/scene/elements.hpp>
 #include <sylva/scene/optics.hpp>
 #include <sylva/scene/scene.hpp>
 
@@ -31,14 +32,18 @@ class RadiativeScene {
   RadiativeScene();
   // Throws InputError if a component of the geometry has no optics or the light does not fit the bands.
   // `crowns` (may be null) are the simplified trees of the geometry; with the porous scheme their facets
-  // let light through (crowns/porous_caster.hpp), their trials drawn from `seed`.
+  // let light through (crowns/porous_caster.hpp), their trials drawn from `seed`. `elements` says which
+  // patches of the geometry are elements of a split input patch (scene/elements.hpp); empty: none.
   RadiativeScene(Scene geometry, OpticalTable optics, Illumination light, std::shared_ptr<const CrownSet> crowns = nullptr,
-                 std::uint64_t seed = 1);
+                 std::uint64_t seed = 1, ElementMap elements = {});
 
   // The same geometry (and casters) under other optics and light.
   RadiativeScene with_sources(OpticalTable optics, Illumination light) const;
 
+  // The geometry the solvers work on: its patches are the elements (input patches, some split).
   const Scene& geometry() const;
+  // The input patches behind the elements: per-patch outputs are written per input patch.
+  const ElementMap& elements() const;
   const OpticalTable& optics() const { return m_optics; }
   const BandSet& bands() const { return m_optics.bands(); }
   const Illumination& light() const { return m_light; }

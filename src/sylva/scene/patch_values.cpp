@@ -14,11 +14,12 @@ void write_patch_values_csv(const Scene& scene, const PatchValues& v, const std:
   for (const Band& b : bands) buf += fmt::format(",h_front_{0},h_back_{0},absorbed_{0}", b.name);
   buf += "\n";
   const auto id = [](std::uint32_t x) { return x == no_index ? std::string("") : std::to_string(x); };
-  for (std::size_t i = 0; i < scene.patch_count(); ++i) {
+  const std::size_t rows = v.patches ? v.patches : scene.patch_count();
+  for (std::size_t i = 0; i < rows; ++i) {
     const auto p = PatchId(i);
     const Patch& patch = scene.patch(p);
     fmt::format_to(std::back_inserter(buf), "{},{},{},{},{:.7g},{:.5g}", i, scene.component_name(patch.component),
-                   id(patch.organ.plant), id(patch.organ.index), patch.area, v.sunlit[i]);
+                   id(patch.organ.plant), id(patch.organ.index), v.area ? v.area(p) : patch.area, v.sunlit[i]);
     for (std::size_t b = 0; b < bands.size(); ++b)
       fmt::format_to(std::back_inserter(buf), ",{:.7g},{:.7g},{:.7g}", v.irradiance(p, Side::front, b),
                      v.irradiance(p, Side::back, b), v.absorbed(p, b));

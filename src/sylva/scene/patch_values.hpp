@@ -13,6 +13,8 @@ namespace sylva {
 
 struct PatchValues {
   const BandSet* bands = nullptr;
+  std::size_t patches = 0;                                         // rows of the CSV: 0 for every patch of the scene
+  std::function<double(PatchId)> area;                             // m^2; empty: the scene's patch area
   std::span<const float> sunlit;                                   // per patch, in [0, 1]
   std::function<double(PatchId, Side, std::size_t band)> irradiance;  // W/m^2 on that side
   std::function<double(PatchId, std::size_t band)> absorbed;          // W

@@ -266,6 +266,69 @@ void Scene::set_component(PatchId id, ComponentId component) {
   m_patches.at(id).component = component;
 }
 
+namespace {
+
+// The n x n similar triangles of (a, b, c), counter-clockwise like it: the rows of a barycentric grid,
+// "up" triangles and the "down" ones between them.
+void subdivide(const Vec3& a, const Vec3& b, const Vec3& c, int n, std::vector<std::array<Vec3, 3>>& out) {
+  const auto at = [&](int i, int j) { return a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i + j < n; ++i) {
+      out.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+      if (i + j + 1 < n) out.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+}
+
+}  // namespace
+
+std::size_t Scene::split_patch(PatchId id, double max_area) {
+  const Patch parent = m_patches.at(id);
+  if (parent.shape != PatchShape::polygon || !(max_area > 0) || parent.area <= max_area) return 0;
+  std::vector<std::array<Vec3, 3>> parts;
+  for (std::uint32_t t = parent.first; t < parent.first + parent.count; ++t) {
+    const auto& tri = m_triangles[t];
+    const int n = std::max(1, int(std::ceil(std::sqrt(double(m_triangle_areas[t]) / max_area))));
+    subdivide(Vec3(m_vertices[tri.v[0]]), Vec3(m_vertices[tri.v[1]]), Vec3(m_vertices[tri.v[2]]), n, parts);
+  }
+  if (parts.size() <= 1) return 0;
+  // The patch's own triangle slots hold its first elements (the first under its id), the rest go at the
+  // end; every element owns its three vertices and its outline, as a triangle patch does.
+  const std::size_t before = m_patches.size();
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const bool in_slot = k < parent.count;
+    const std::uint32_t slot = in_slot ? parent.first + std::uint32_t(k) : std::uint32_t(m_triangles.size());
+    if (!in_slot) {
+      m_triangles.emplace_back();
+      m_triangle_normals.emplace_back();
+      m_triangle_areas.emplace_back();
+    }
+    Patch e = parent;
+    const PatchId owner = k == 0 ? id : PatchId(m_patches.size());
+    set_element(e, parts[k], slot, owner);
+    if (k == 0)
+      m_patches[id] = e;
+    else
+      m_patches.push_back(e);
+  }
+  return m_patches.size() - before;
+}
+
+void Scene::set_element(Patch& e, const std::array<Vec3, 3>& corners, std::uint32_t slot, PatchId owner) {
+  const std::uint32_t a = add_vertex(corners[0]), b = add_vertex(corners[1]), c = add_vertex(corners[2]);
+  const Vec3 pa(m_vertices[a]), pb(m_vertices[b]), pc(m_vertices[c]);
+  const double area = 0.5 * length(cross(pb - pa, pc - pa));
+  m_triangles[slot] = {{a, b, c}, owner};
+  m_triangle_normals[slot] = Vec3f(e.normal);  // planar: the parent's exact normal
+  m_triangle_areas[slot] = float(area);
+  e.first = slot;
+  e.count = 1;
+  e.outline_first = std::uint32_t(m_outlines.size());
+  e.outline_count = 3;
+  m_outlines.insert(m_outlines.end(), {a, b, c});
+  e.area = area;
+  e.centroid = (pa + pb + pc) / 3.0;
+}
+
 std::vector<std::uint32_t> Scene::patch_vertices(const Patch& p) const {
   // The patch's own vertices (every patch owns its vertices): its triangles' and its outline's.
   std::vector<std::uint32_t> verts;

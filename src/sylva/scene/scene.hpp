@@ -62,6 +62,11 @@ class Scene {
   void transform_patch(PatchId id, const Mat3& rotation, const Vec3& pivot, double scale = 1.0);
   // Appends every patch of another scene (components matched by name); the tile stays this scene's.
   void append(const Scene& other);
+  // Splits a polygon patch into triangular elements of at most `max_area` m^2: each of its triangles into
+  // n x n similar triangles, n = ceil(sqrt(area / max_area)). The patch keeps the first element under its
+  // id; the others are appended as new polygon patches of its component, organ and normal, in order.
+  // Returns how many were appended (0 when the patch is small enough or not a polygon).
+  std::size_t split_patch(PatchId id, double max_area);
 
   std::size_t patch_count() const { return m_patches.size(); }
   const Patch& patch(PatchId id) const { return m_patches[id]; }
@@ -106,6 +111,7 @@ class Scene {
   void refresh_patch(Patch& p);
   void add_triangle_primitive(std::uint32_t a, std::uint32_t b, std::uint32_t c, PatchId patch);
   PatchId finish_triangle_patch(Patch p);
+  void set_element(Patch& e, const std::array<Vec3, 3>& corners, std::uint32_t slot, PatchId owner);
 
   Tile m_tile;
   std::vector<std::string> m_components;

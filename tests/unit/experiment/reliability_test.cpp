@@ -112,7 +112,8 @@ TEST_F(Reliability, AHugeGroundIsRefusedBeforeItIsBuilt) {
 }
 
 TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
-  const Experiment x = parse_experiment(replace_once(base, "rays_per_side: 16", "rays_per_side: 65025"), "x.yaml");
+  // Patches as they are (the ground's 25 cm facets would be split into elements under these leaves).
+  const Experiment x = parse_experiment(replace_once(base, "rays_per_side: 16", "rays_per_side: 65025, element_size: off"), "x.yaml");
   const RunEstimate est = estimate_run(x);
   // 40 leaves + 16 ground facets, two sides each, 65025 rays per side, a 4-byte target and list entry per ray.
   EXPECT_EQ(est.form_factor_rays, 2u * 56 * 65025);

@@ -1,0 +1,127 @@
+// Radiosity on large faces: an imported tile whose soil is two triangles of 2 m^2 under 5 cm leaves. The
+// patches are split into elements, the direct sun is checked against independent sun rays, and the
+// radiosity BRF (four replicates, the error bars covering the solution's own noise) agrees with photons.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <sylva/experiment/experiment.hpp>
+#include <sylva/experiment/run.hpp>
+#include <sylva/photon/tracer.hpp>
+#include <sylva/radiative/sun_check.hpp>
+#include <sylva/radiosity/solver.hpp>
+
+#include "support/experiments.hpp"
+
+using namespace sylva;
+using namespace sylva::test;
+
+namespace {
+
+const char* const soil_obj = R"(# the soil of a 2 m x 2 m tile: two triangles
+usemtl soil
+v -1 -1 0
+v 1 -1 0
+v 1 1 0
+v -1 1 0
+f 1 2 3
+f 1 3 4
+)";
+
+// 2,400 square leaves of 5 cm (LAI 1.5, spherical) over the soil, Table 1 red and NIR, sun at 45 degrees.
+std::string experiment(const std::string& ground, const std::string& radiosity) {
+  return R"(seed: 7
+bands:
+  - {name: red, nm: 671}
+  - {name: nir, nm: 867}
+materials:
+  leaf: {reflectance: [0.0702, 0.5143], transmittance: [0.033, 0.4324]}
+  soil: {kind: ground, reflectance: [0.188, 0.5624]}
+scene:
+  tile: [2, 2]
+)" + ground + R"(
+  random_leaves: {lai: 1.5, shape: square, size: 0.05, layer: [0.2, 1.2], seed: 3}
+sun: {zenith: 45, azimuth: 180}
+sensor: {zenith: {from: -60, to: 60, step: 15}, rays: 65536}
+radiosity: {)" + radiosity + "}\n";
+}
+
+struct LargeFaces {
+  std::filesystem::path dir = fresh_temp_dir("large_faces");
+  LargeFaces() { std::ofstream(dir / "soil.obj") << soil_obj; }
+  Experiment load(const std::string& ground, const std::string& radiosity) const {
+    std::ofstream(dir / "x.yaml") << experiment(ground, radiosity);
+    return load_experiment(dir / "x.yaml");
+  }
+  ~LargeFaces() { std::filesystem::remove_all(dir); }
+};
+
+// |a - b| within max(0.3% of b, 3 combined standard errors) at every view and band.
+void expect_agree(const std::vector<BrfView>& a, const std::vector<BrfView>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t v = 0; v < a.size(); ++v)
+    for (std::size_t k = 0; k < a[v].bands.size(); ++k) {
+      const BrfBand &x = a[v].bands[k], &y = b[v].bands[k];
+      const double se = std::hypot(x.standard_error, y.standard_error);
+      EXPECT_NEAR(x.brf, y.brf, std::max(0.003 * y.brf, 3 * se)) << what << " band " << k << " vza " << a[v].view.vza_deg;
+      std::printf("%s band %zu vza %+5.1f: %.5f +- %.5f against %.5f +- %.5f (%+.2f%%)\n", what, k, a[v].view.vza_deg,
+                  x.brf, x.standard_error, y.brf, y.standard_error, 100 * (x.brf / y.brf - 1));
+    }
+}
+
+}  // namespace
+
+TEST(Elements, TheSunOnATwoTriangleSoilIsCheckedAndSplitting) {
+  const LargeFaces f;
+  // Whole faces: 16 shadow rays on 2 m^2 each; the check names the soil.
+  const Experiment whole = f.load("  mesh: {file: soil.obj}", "element_size: off");
+  EXPECT_FALSE(whole.world.elements().split());
+  const RadiativeSolution a = RadiositySolver(whole.radiosity).solve(whole.world);
+  const SunFluxCheck ca = check_sun_flux(whole.world, a);
+  EXPECT_NE(ca.warning.find("soil"), std::string::npos) << ca.warning;
+  EXPECT_NE(ca.warning.find("radiosity.element_size"), std::string::npos) << ca.warning;
+  // Elements of 10 cm (twice the leaves' size): the soil's direct sun agrees with the sun rays.
+  const Experiment split = f.load("  mesh: {file: soil.obj}", "");
+  EXPECT_NEAR(split.element_size_m, 0.1, 1e-6);
+  EXPECT_EQ(split.world.elements().patches, 2402u);
+  EXPECT_EQ(split.world.elements().elements(), 2400u + 2 * 15 * 15);
+  const RadiativeSolution b = RadiositySolver(split.radiosity).solve(split.world);
+  const SunFluxCheck cb = check_sun_flux(split.world, b);
+  EXPECT_EQ(cb.warning, "");
+  const auto soil = *split.world.geometry().find_component("soil");
+  EXPECT_NEAR(cb.solution[soil], cb.reference[soil], 0.005 * cb.top);
+}
+
+TEST(Elements, RadiosityOnATwoTriangleSoilAgreesWithPhotons) {
+  const LargeFaces f;
+  const Experiment x = f.load("  mesh: {file: soil.obj}", "replicates: 4");
+  const SolverRun radiosity = solve_and_sense(*make_solvers(x).front(), x, x.world);
+  PhotonOptions po = x.photon;
+  po.photons = 1 << 21;
+  po.photons_per_batch = 1 << 16;
+  const RadiativeSolution photons = trace_photons(x.world, x.views, po);
+  expect_agree(radiosity.brf, photons.brf_estimates, "radiosity vs photons");
+  // The replicates' spread is in the error bars: one replicate's share of it (the error of the mean times
+  // sqrt(4)) is larger than the sensor's error of a single run, which leaves the solution's noise out.
+  double spread = 0, sensor = 0;
+  const SolverRun one = solve_and_sense(*make_solvers(x).front(), f.load("  mesh: {file: soil.obj}", ""), x.world);
+  for (std::size_t v = 0; v < one.brf.size(); ++v) {
+    spread += radiosity.brf[v].bands[1].standard_error;
+    sensor += one.brf[v].bands[1].standard_error;
+  }
+  EXPECT_GT(2 * spread, sensor);
+}
+
+TEST(Elements, ACoarseGroundGivesTheBrfOfAFineOne) {
+  const LargeFaces f;
+  const Experiment coarse = f.load("  ground: {facet: 2}", "replicates: 4");
+  const Experiment fine = f.load("  ground: {facet: 0.05}", "replicates: 4");
+  EXPECT_EQ(coarse.world.elements().patches, 2401u);  // one facet for the tile
+  EXPECT_TRUE(coarse.world.elements().split());
+  const SolverRun a = solve_and_sense(*make_solvers(coarse).front(), coarse, coarse.world);
+  const SolverRun b = solve_and_sense(*make_solvers(fine).front(), fine, fine.world);
+  expect_agree(a.brf, b.brf, "coarse vs fine ground");
+}

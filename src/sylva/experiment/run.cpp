@@ -193,6 +193,8 @@ const char* solver_kind_name(SolverKind k) {
   return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
 }
 
+const char* view_layout_name(ViewLayout l) { return l == ViewLayout::plane ? "plane" : "hemisphere"; }
+
 nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   const Scene& scene = x.world.geometry();
   nlohmann::ordered_json j;
@@ -217,7 +219,11 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
                       {"sun_rays", r.sun_rays}, {"iterations", r.iterations}, {"converged", r.converged},
                       {"residual", r.residual}, {"form_factor_bytes", r.form_factor_bytes}};
   j["sensor"] = {{"projection", x.sensor.projection == Projection::orthographic ? "orthographic" : "perspective"},
-                 {"rays_per_view", x.sensor.rays_per_view}, {"views", x.views.size()}};
+                 {"rays_per_view", x.sensor.rays_per_view}, {"views", x.views.size()},
+                 {"layout", view_layout_name(x.view_layout)}};
+  const Illumination& light = x.world.light();
+  j["light"] = {{"sun_zenith_deg", light.sun_zenith_deg}, {"sun_azimuth_deg", light.sun_azimuth_deg},
+                {"diffuse_fraction", light.diffuse_fraction}};
   j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors}, {"sunlit", r.seconds_sun},
                    {"iteration", r.seconds_iteration}, {"brf", res.primary().seconds_brf}, {"total", res.seconds_total}};
   j["threads"] = thread_count();

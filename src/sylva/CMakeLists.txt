@@ -12,9 +12,10 @@ add_subdirectory(lsystem)
 add_subdirectory(plants)
 add_subdirectory(models)
 add_subdirectory(experiment)
+add_subdirectory(report)  # reads run folders' files: links core only, after experiment that writes them
 
 add_library(sylva INTERFACE)
 target_link_libraries(sylva INTERFACE
   sylva::core sylva::input sylva::scene sylva::raycast sylva::crowns sylva::radiative sylva::radiosity sylva::photon
-  sylva::sensors sylva::lsystem sylva::plants sylva::models sylva::experiment)
+  sylva::sensors sylva::lsystem sylva::plants sylva::models sylva::experiment sylva::report)
 add_library(sylva::sylva ALIAS sylva)

@@ -1,0 +1,111 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sylva/core/error.hpp>
+#include <sylva/report/run_folder.hpp>
+
+namespace sylva {
+namespace {
+namespace fs = std::filesystem;
+
+std::vector<char> read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(fmt::format("cannot open '{}'", path.string()));
+  std::vector<char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw IoError(fmt::format("cannot read '{}'", path.string()));
+  return bytes;
+}
+
+void check_run_json(const fs::path& path, const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
+  }
+  if (!j.is_object() || !j.contains("sylva"))
+    throw InputError(fmt::format("{}: not a sylva run.json (no 'sylva' key at the top)", path.string()));
+  if (j.contains("sweep"))
+    throw InputError(
+        fmt::format("{}: the folder holds a sweep; sylva report covers single runs and the output of "
+                    "sylva compare",
+                    path.string()));
+}
+
+// The tables a report reads: file stem, text columns, required columns (the writers are in
+// experiment/run.cpp, photon/compare.cpp and experiment/compare.cpp).
+void read_tables(const fs::path& dir, std::map<std::string, CsvTable>& tables) {
+  const auto read = [&](const std::string& stem, std::initializer_list<std::string_view> text,
+                        std::initializer_list<std::string_view> required) {
+    const fs::path p = dir / (stem + ".csv");
+    if (fs::is_regular_file(p)) tables.emplace(stem, read_csv_table(p, text, required));
+  };
+  for (const char* stem : {"brf", "brf_photon"})
+    read(stem, {"band"}, {"band", "wavelength_nm", "vza_deg", "vaa_deg", "brf", "stderr"});
+  for (const char* stem : {"energy", "energy_photon"})
+    read(stem, {"band"}, {"band", "wavelength_nm", "incident_w", "albedo"});
+  read("fractions", {}, {"vza_deg", "vaa_deg"});
+  read("compare", {"band"}, {"band", "vza", "brf_radiosity", "brf_photon", "difference", "combined_stderr"});
+  read("nd", {"band"}, {"band", "wavelength_nm", "vza_deg", "vaa_deg", "brf_a", "brf_b", "nd", "nd_stderr"});
+}
+
+Picture read_picture(const fs::path& path) {
+  Picture p{path.filename().string(), read_file(path), 0, 0};
+  static constexpr unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (p.png.size() < 24 || std::memcmp(p.png.data(), signature, 8) != 0 ||
+      std::memcmp(p.png.data() + 12, "IHDR", 4) != 0)
+    throw InputError(fmt::format("{}: not a PNG file (no PNG signature and IHDR chunk)", path.string()));
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = v << 8 | std::uint8_t(p.png[at + i]);
+    return v;
+  };
+  p.width = be32(16);
+  p.height = be32(20);
+  return p;
+}
+
+// image_<n>_<band>.png in the order of n, then the pictures of `sylva scene`.
+std::vector<fs::path> picture_files(const fs::path& dir) {
+  std::vector<std::pair<long, fs::path>> images;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || name.rfind("image_", 0) != 0 || e.path().extension() != ".png") continue;
+    char* end = nullptr;
+    const long n = std::strtol(name.c_str() + 6, &end, 10);
+    if (end != name.c_str() + 6 && *end == '_') images.emplace_back(n, e.path());
+  }
+  std::sort(images.begin(), images.end());
+  std::vector<fs::path> out;
+  for (auto& [n, p] : images) out.push_back(p);
+  for (const char* name : {"scene.png", "scene_top.png"})
+    if (fs::is_regular_file(dir / name)) out.push_back(dir / name);
+  return out;
+}
+
+}  // namespace
+
+RunFolder read_run_folder(const fs::path& dir) {
+  if (!fs::exists(dir)) throw InputError(fmt::format("'{}' does not exist", dir.string()));
+  if (!fs::is_directory(dir)) throw InputError(fmt::format("'{}' is not a folder", dir.string()));
+  const bool run = fs::is_regular_file(dir / "run.json"), comparison = fs::is_regular_file(dir / "nd.csv");
+  if (!run && !comparison)
+    throw InputError(fmt::format("'{}' is not a sylva run folder: it has no run.json (nor the nd.csv of sylva compare)",
+                                 dir.string()));
+  RunFolder f;
+  f.dir = dir;
+  if (run) {
+    const std::vector<char> text = read_file(dir / "run.json");
+    f.run_json.assign(text.begin(), text.end());
+    check_run_json(dir / "run.json", f.run_json);
+  }
+  read_tables(dir, f.tables);
+  for (const fs::path& p : picture_files(dir)) f.pictures.push_back(read_picture(p));
+  if (fs::is_regular_file(dir / "scene.ply")) f.scene_ply = dir / "scene.ply";
+  return f;
+}
+
+}  // namespace sylva

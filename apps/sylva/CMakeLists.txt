@@ -5,6 +5,7 @@ add_executable(sylva_cli
   cmd_scene.cpp
   cmd_lsystem.cpp
   cmd_goms.cpp
+  cmd_report.cpp
   outputs.cpp
 )
 set_target_properties(sylva_cli PROPERTIES OUTPUT_NAME sylva)

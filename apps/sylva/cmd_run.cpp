@@ -4,9 +4,11 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/error.hpp>
 #include <sylva/experiment/estimate.hpp>
 #include <sylva/experiment/run.hpp>
 #include <sylva/experiment/sweep.hpp>
+#include <sylva/report/report.hpp>
 
 #include "commands.hpp"
 #include "outputs.hpp"
@@ -17,6 +19,7 @@ struct RunArgs {
   std::string file;
   std::string out;
   bool force = false;
+  bool report = false;
 };
 }  // namespace
 
@@ -26,8 +29,11 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("experiment", args->file, "Experiment file (YAML, see docs/experiment.md)")->required();
   sub->add_option("-o,--output", args->out, "Output folder")->required();
   sub->add_flag("--force", args->force, "Write into an existing, non-empty output folder");
+  sub->add_flag("--report", args->report, "Then write report.html in the folder (as sylva report does)");
   return {sub, [args, &global] {
             if (!read_sweep(args->file).empty()) {
+              if (args->report)
+                throw InputError(fmt::format("{}: --report: a sweep's folder has no report yet", args->file));
               SweepResult r;
               watch_outputs(
                   args->out, [] { return std::vector<std::string>{"brf.csv", "energy.csv", "run.json"}; },
@@ -65,7 +71,10 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
             fmt::print("BRF: {} views x {} bands, {:.2f} s; total {:.2f} s\n", x.views.size(), x.bands.size(),
                        r.primary().seconds_brf, r.seconds_total);
             for (const std::string& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
-            fmt::print("wrote {} files in {}\n", r.files.size(), args->out);
+            std::optional<ReportResult> report;
+            if (args->report) report = write_report(args->out);
+            fmt::print("wrote {} files in {}\n", r.files.size() + (report ? 1 : 0), args->out);
+            if (report) print_report_result(*report);
           }};
 }
 

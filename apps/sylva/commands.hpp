@@ -6,6 +6,10 @@
 
 #include <CLI/CLI.hpp>
 
+namespace sylva {
+struct ReportResult;
+}
+
 namespace sylva::cli {
 
 // Options every subcommand shares.
@@ -26,5 +30,9 @@ Command add_scene_command(CLI::App& app, const GlobalOptions& global);
 // (further subcommands: one declaration each, below)
 Command add_lsystem_command(CLI::App& app, const GlobalOptions& global);
 Command add_goms_command(CLI::App& app, const GlobalOptions& global);
+Command add_report_command(CLI::App& app, const GlobalOptions& global);
+
+// What `sylva report` and `sylva run --report` print about the report they wrote.
+void print_report_result(const ReportResult& result);
 
 }  // namespace sylva::cli

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   // (further subcommands: one line each, below)
   commands.push_back(cli::add_lsystem_command(app, global));
   commands.push_back(cli::add_goms_command(app, global));
+  commands.push_back(cli::add_report_command(app, global));
 
   try {
     app.parse(argc, argv);

@@ -17,6 +17,7 @@ pybind11_add_module(sylva_python MODULE NO_EXTRAS
   src/goms.cpp
   src/lsystem.cpp
   src/plot.cpp
+  src/report.cpp
 )
 target_link_libraries(sylva_python PRIVATE sylva::sylva Python3::NumPy sylva_warnings)
 set_target_properties(sylva_python PROPERTIES OUTPUT_NAME _sylva LIBRARY_OUTPUT_DIRECTORY ${package_dir})

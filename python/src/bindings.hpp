@@ -25,6 +25,7 @@ void bind_experiment(py::module_& m);
 void bind_goms(py::module_& m);
 void bind_lsystem(py::module_& m);
 void bind_plot(py::module_& m);
+void bind_report(py::module_& m);
 
 // YAML text of a Python value made of dicts (string keys), lists, tuples, strings, numbers, booleans,
 // None and numpy arrays or scalars. Floats are written as Python's shortest round-trip repr, so the

@@ -11,6 +11,7 @@ PYBIND11_MODULE(_sylva, m) {
   bind_experiment(m);
   bind_goms(m);
   bind_plot(m);
+  bind_report(m);
   py::module_ ls = m.def_submodule("lsystem", "L-system grammars and their derivation into scenes (docs/lsystem.md).");
   bind_lsystem(ls);
 }

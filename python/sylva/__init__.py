@@ -35,6 +35,7 @@ from ._sylva import (
     GomsSweep,
     ObjComponentSource,
     ProgressMode,
+    ReportResult,
     Scene,
     Tile,
     __version__,
@@ -104,6 +105,16 @@ def run_experiment(experiment: ExperimentSource, out: Optional[Union[str, os.Pat
         return RunResult(_sylva._run_experiment(x, tmp, False), None)
 
 
+def write_report(run_dir: Union[str, os.PathLike], max_patches: int = 200_000) -> ReportResult:
+    """Writes run_dir/report.html, as `sylva report` does: the run (or a `sylva compare` folder) as one
+    self-contained page for a browser (docs/report.md). max_patches: the 3D view's budget; larger scenes
+    are thinned to it. Raises InputError naming the folder when it is not a run folder, or the file
+    when one of its files is malformed."""
+    if max_patches < 1:
+        raise ValueError(f"max_patches = {max_patches}: the 3D view needs at least 1")
+    return _sylva._write_report(os.fspath(run_dir), max_patches)
+
+
 def goms_proportions(parameters: Optional[GomsParameters], sun_zenith_deg, sun_azimuth_deg, view_zenith_deg,
                      view_azimuth_deg) -> GomsProportions:
     """GOMS area proportions (Li & Strahler 1992; docs/goms.md) for arrays of sun and view directions.
@@ -156,7 +167,7 @@ __all__ = [
     "ObjComponentSource",
     "GomsParameters", "GomsProportions", "GomsSignatures", "GomsSweep", "GomsTable", "goms_proportions", "goms_brf",
     "goms_terms", "load_goms_file", "load_goms_string", "run_goms",
-    "write_plot", "write_brf_plot",
+    "write_plot", "write_brf_plot", "write_report", "ReportResult",
     "lsystem", "set_thread_count", "thread_count", "set_progress_mode", "ProgressMode",
     "__version__", "git_revision",
 ]

@@ -7,10 +7,10 @@
 #include "test_folder.hpp"
 
 using namespace sylva;
-using sylva::testing::error_of;
+using sylva::test::error_of;
 
 TEST(CsvTable, ReadsNumbersAndTextColumns) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   const auto p = dir.write("brf.csv", "band,vza_deg,brf\r\nred,-15,0.031\nnir,+30,nan\n\n");
   const CsvTable t = read_csv_table(p, {"band"}, {"band", "brf"});
   ASSERT_EQ(t.cells.size(), 2u);
@@ -25,7 +25,7 @@ TEST(CsvTable, ReadsNumbersAndTextColumns) {
 }
 
 TEST(CsvTable, BadTablesNameTheFileLineAndCell) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   const auto read = [&](const std::string& text) {
     const auto p = dir.write("t.csv", text);
     return error_of([&] { read_csv_table(p, {"band"}, {"band", "brf"}); });

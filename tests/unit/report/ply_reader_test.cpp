@@ -10,7 +10,7 @@
 #include "test_folder.hpp"
 
 using namespace sylva;
-using sylva::testing::error_of;
+using sylva::test::error_of;
 
 namespace {
 
@@ -48,7 +48,7 @@ std::string triangle_ply(const std::string& extra_header = "") {
 }  // namespace
 
 TEST(PlyReader, ReadsWhatWritePlyWrites) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   const Scene s = small_scene();
   const std::vector<PatchAttribute> attrs = {{"sunlit_fraction", {1.f, 0.5f, 0.25f}},
                                              {"absorbed_nir", {10.f, 2.f, 3.f}}};
@@ -67,7 +67,7 @@ TEST(PlyReader, ReadsWhatWritePlyWrites) {
 }
 
 TEST(PlyReader, MalformedFilesNameTheFileAndWhatIsWrong) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   const std::string f = (dir.path() / "scene.ply").string();
   const auto read = [&](const std::string& bytes) {
     dir.write("scene.ply", bytes);

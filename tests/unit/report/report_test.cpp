@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <sylva/core/error.hpp>
 #include <sylva/report/report.hpp>
 #include <sylva/scene/mesh_io.hpp>
@@ -9,16 +7,9 @@
 #include "test_folder.hpp"
 
 using namespace sylva;
-using sylva::testing::error_of;
+using sylva::test::error_of;
 
 namespace {
-
-std::string read_all(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -26,7 +17,7 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-void write_run(const sylva::testing::TempFolder& dir) {
+void write_run(const sylva::test::TempFolder& dir) {
   dir.write("run.json", R"({"sylva": {"version": "0.1.0", "git": "abc"},
     "experiment": {"file": "/x/tiny run.yaml", "seed": 3, "text": "seed: 3\n# </script><b>not markup</b>\n"}})");
   dir.write("brf.csv",
@@ -42,13 +33,13 @@ void write_run(const sylva::testing::TempFolder& dir) {
 }  // namespace
 
 TEST(Report, WritesOneSelfContainedFile) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   write_run(dir);
   const ReportResult r = write_report(dir.path());
   EXPECT_EQ(r.path, dir.path() / "report.html");
   EXPECT_EQ(r.patches_total, 1u);
   EXPECT_EQ(r.patches_shown, 1u);
-  const std::string html = read_all(r.path);
+  const std::string html = test::read_text(r.path);
   EXPECT_EQ(html.size(), r.bytes);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("<title>sylva report: tiny run</title>"), std::string::npos);
@@ -64,7 +55,7 @@ TEST(Report, WritesOneSelfContainedFile) {
 }
 
 TEST(Report, SaysWhatIsMissingInsteadOfFailing) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   write_run(dir);
   ReportOptions o;
   o.three_js_dir = dir.path() / "no-three";
@@ -72,19 +63,19 @@ TEST(Report, SaysWhatIsMissingInsteadOfFailing) {
   ASSERT_EQ(r.notes.size(), 1u);
   EXPECT_EQ(r.notes[0],
             "no 3D view: " + (dir.path() / "no-three/three.min.js").string() + " is missing (Debian's libjs-three)");
-  EXPECT_NE(read_all(r.path).find("\"three_missing\""), std::string::npos);
+  EXPECT_NE(test::read_text(r.path).find("\"three_missing\""), std::string::npos);
 
   std::filesystem::remove(dir.path() / "scene.ply");
   r = write_report(dir.path());
   ASSERT_EQ(r.notes.size(), 1u);
   EXPECT_EQ(r.notes[0], "no scene.ply: the report has no 3D view");
-  EXPECT_NE(read_all(r.path).find("\"absent\":\"the folder has no scene.ply\""), std::string::npos);
+  EXPECT_NE(test::read_text(r.path).find("\"absent\":\"the folder has no scene.ply\""), std::string::npos);
 }
 
 TEST(Report, AMalformedSceneIsAnErrorAndLeavesNoReport) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   write_run(dir);
-  const std::string ply = read_all(dir.path() / "scene.ply");
+  const std::string ply = test::read_text(dir.path() / "scene.ply");
   dir.write("scene.ply", ply.substr(0, ply.size() - 1));
   const std::string f = (dir.path() / "scene.ply").string();
   EXPECT_EQ(error_of([&] { write_report(dir.path()); }).substr(0, f.size() + 12), f + ": truncated:");

@@ -6,7 +6,7 @@
 #include "test_folder.hpp"
 
 using namespace sylva;
-using sylva::testing::error_of;
+using sylva::test::error_of;
 
 namespace {
 const std::string run_json =
@@ -22,7 +22,7 @@ std::string png_header(std::uint32_t w, std::uint32_t h) {
 }  // namespace
 
 TEST(RunFolder, ReadsTheTablesAndPicturesThatArePresent) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   dir.write("run.json", run_json);
   dir.write("brf.csv",
             "band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple\nred,671,0,0,0.03,0.001,0."
@@ -47,7 +47,7 @@ TEST(RunFolder, ReadsTheTablesAndPicturesThatArePresent) {
 }
 
 TEST(RunFolder, AComparisonFolderNeedsNoRunJson) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   dir.write("nd.csv", "band,wavelength_nm,vza_deg,vaa_deg,brf_a,brf_b,nd,nd_stderr\nred,671,0,0,0.05,0.03,0.25,0.01\n");
   const RunFolder f = read_run_folder(dir.path());
   EXPECT_TRUE(f.run_json.empty());
@@ -55,7 +55,7 @@ TEST(RunFolder, AComparisonFolderNeedsNoRunJson) {
 }
 
 TEST(RunFolder, WhatIsNotARunFolderIsAnInputErrorNamingIt) {
-  const sylva::testing::TempFolder dir;
+  const sylva::test::TempFolder dir;
   const std::string d = dir.path().string();
   const auto read = [&](const std::filesystem::path& p) { return error_of([&] { read_run_folder(p); }); };
   EXPECT_EQ(read(dir.path() / "none"), "'" + d + "/none' does not exist");

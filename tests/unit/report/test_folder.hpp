@@ -1,5 +1,6 @@
 #pragma once
-// A fresh temporary folder per test, removed at the end, and small file writers for the report's tests.
+// A fresh temporary folder per test (support/fixtures.hpp's fresh_temp_dir), removed at the end, with a
+// writer of small files for the report's tests.
 
 #include <gtest/gtest.h>
 
@@ -7,16 +8,15 @@
 #include <fstream>
 #include <string>
 
-namespace sylva::testing {
+#include "support/fixtures.hpp"
+
+namespace sylva::test {
 
 class TempFolder {
  public:
   TempFolder() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_path = std::filesystem::temp_directory_path() /
-             ("sylva_report_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-    std::filesystem::remove_all(m_path);
-    std::filesystem::create_directories(m_path);
+    m_path = fresh_temp_dir(std::string("report_") + info->test_suite_name() + "_" + info->name());
   }
   ~TempFolder() { std::filesystem::remove_all(m_path); }
   const std::filesystem::path& path() const { return m_path; }
@@ -29,15 +29,4 @@ class TempFolder {
   std::filesystem::path m_path;
 };
 
-// The error message of `f()`, or "no error".
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-}  // namespace sylva::testing
+}  // namespace sylva::test

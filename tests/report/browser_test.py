@@ -245,7 +245,8 @@ def screenshot(tools, path, clip=None):
         f.write(base64.b64decode(data))
 
 
-# A drawn pixel of the 3D canvas near its middle, in page coordinates (after scrolling it into view).
+# A pixel inside a drawn patch of the 3D canvas, the nearest its middle, in page coordinates (after scrolling
+# it into view).
 DRAWN_PIXEL_JS = r"""
 (() => {
   const c = document.querySelector('#scene canvas');
@@ -255,14 +256,20 @@ DRAWN_PIXEL_JS = r"""
   const g = t.getContext('2d');
   g.drawImage(c, 0, 0);
   const px = g.getImageData(0, 0, c.width, c.height).data, bg = [px[0], px[1], px[2]];
-  const drawn = (x, y) => {
-    const i = 4 * (y * c.width + x);
-    return Math.abs(px[i] - bg[0]) + Math.abs(px[i + 1] - bg[1]) + Math.abs(px[i + 2] - bg[2]) >= 40;
+  const differ = (i, rgb) => Math.abs(px[i] - rgb[0]) + Math.abs(px[i + 1] - rgb[1]) + Math.abs(px[i + 2] - rgb[2]);
+  // Inside one patch, not on a line, an edge or a thin branch: the patches are drawn flat (one colour each),
+  // so the pixel differs from the background and the 5 x 5 pixels around it share its colour.
+  const inside = (x, y) => {
+    const i = 4 * (y * c.width + x), rgb = [px[i], px[i + 1], px[i + 2]];
+    if (differ(i, bg) < 40) return false;
+    for (let dy = -2; dy <= 2; ++dy)
+      for (let dx = -2; dx <= 2; ++dx)
+        if (differ(4 * ((y + dy) * c.width + x + dx), rgb) > 6) return false;
+    return true;
   };
   let best = null, best_d = Infinity;
-  // Inside a patch, not on a line or an edge: drawn with its neighbours 4 pixels away.
   for (let y = 4; y < c.height - 4; y += 3) for (let x = 4; x < c.width - 4; x += 3) {
-    if (!drawn(x, y) || !drawn(x - 4, y) || !drawn(x + 4, y) || !drawn(x, y - 4) || !drawn(x, y + 4)) continue;
+    if (!inside(x, y)) continue;
     const d = Math.hypot(x - c.width / 2, y - c.height / 2);
     if (d < best_d) { best_d = d; best = [x, y]; }
   }

@@ -112,7 +112,8 @@ std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSol
   const std::size_t tasks = views.size() * std::size_t(o.batches);
   std::vector<Accum> acc(tasks, Accum(nb));
 
-  Progress progress("BRF", std::uint64_t(views.size()) * o.rays_per_view, "rays");
+  // The rays cast: whole stratification grids per batch, which may exceed rays_per_view.
+  Progress progress("BRF", std::uint64_t(tasks) * std::uint64_t(nx) * std::uint64_t(ny), "rays");
   parallel_for_chunks(tasks, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(std::size_t(nx) * ny);
     std::vector<double> single(nb), multiple(nb);

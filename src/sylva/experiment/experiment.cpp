@@ -217,14 +217,14 @@ void read_images(YamlMap& top, Experiment& x) {
 
 // Large patches split into elements (crown facets and trunks stay whole: their crown knows them by id).
 ElementMap split_into_elements(Scene& scene, const OpticalTable& optics, Experiment& x) {
-  // Leaves: the components that transmit light.
-  const auto is_leaf = [&](ComponentId c) {
-    const ComponentOptics* o = optics.find(scene.component_name(c));
-    if (!o || o->one_sided) return false;
-    for (double t : o->front.transmittance)
-      if (t > 0) return true;
-    return false;
-  };
+  // Leaves: the components that transmit light, decided once per component (not per patch).
+  std::vector<std::uint8_t> leaf(scene.components().size(), 0);
+  for (std::size_t c = 0; c < leaf.size(); ++c) {
+    const ComponentOptics* o = optics.find(scene.component_name(ComponentId(c)));
+    if (o && !o->one_sided)
+      for (double t : o->front.transmittance) leaf[c] = leaf[c] || t > 0;
+  }
+  const auto is_leaf = [&leaf](ComponentId c) { return leaf[c] != 0; };
   x.element_size_m = x.element_size < 0 ? auto_element_size(scene, is_leaf) : x.element_size;
   std::vector<std::uint8_t> in_crown;
   if (const CrownSet* crowns = x.scene_report.crowns.get()) {

@@ -10,14 +10,13 @@
 namespace sylva {
 namespace {
 
-// Per component, how many of the stratified sun rays hit it first.
-std::vector<double> sun_ray_hits(const RadiativeScene& scene, int rays, std::uint64_t seed) {
+// Per component, how many of the n stratified sun rays (n: `rays` rounded to a full grid) hit it first.
+std::vector<double> sun_ray_hits(const RadiativeScene& scene, std::pair<int, int> grid, std::uint64_t seed) {
   const Scene& g = scene.geometry();
   const Tile& tile = g.tile();
   const Vec3 sun = scene.light().sun_direction();
   const Bounds box = g.bounds();
   const double z_top = box.empty() ? 1.0 : box.hi.z + 1.0;
-  const std::pair<int, int> grid = stratified_grid(rays);
   const std::size_t nc = g.components().size(), n = std::size_t(grid.first) * grid.second;
   std::vector<Point2> pts(n);
   Rng rng = Rng::for_task(seed, 0x53554e);
@@ -50,8 +49,8 @@ SunFluxCheck check_sun_flux(const RadiativeScene& scene, const RadiativeSolution
     c.solution[g.patch(id).component] += e * g.patch(id).area;
   }
   if (!(c.top > 0)) return c;
-  const std::vector<double> hits = sun_ray_hits(scene, rays, seed);
   const std::pair<int, int> grid = stratified_grid(rays);
+  const std::vector<double> hits = sun_ray_hits(scene, grid, seed);
   const double n = double(grid.first) * grid.second;
   c.reference.resize(nc);
   for (std::size_t k = 0; k < nc; ++k) c.reference[k] = c.top * hits[k] / n;

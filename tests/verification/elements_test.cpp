@@ -1,6 +1,7 @@
 // Radiosity on large faces: an imported tile whose soil is two triangles of 2 m^2 under 5 cm leaves. The
 // patches are split into elements, the direct sun is checked against independent sun rays, and the
-// radiosity BRF (four replicates, the error bars covering the solution's own noise) agrees with photons.
+// radiosity BRF at the default quality (two replicates, the error bars covering the solution's own noise)
+// agrees with photons.
 
 #include <gtest/gtest.h>
 
@@ -96,29 +97,34 @@ TEST(Elements, TheSunOnATwoTriangleSoilIsCheckedAndSplitting) {
 }
 
 TEST(Elements, RadiosityOnATwoTriangleSoilAgreesWithPhotons) {
+  // At the default quality: two replicates sharing 64 rays per side, 64 sun samples and the sensor's rays.
   const LargeFaces f;
-  const Experiment x = f.load("  mesh: {file: soil.obj}", "replicates: 4");
+  const Experiment x = f.load("  mesh: {file: soil.obj}", "");
+  ASSERT_EQ(x.replicates, 2);
   const SolverRun radiosity = solve_and_sense(*make_solvers(x).front(), x, x.world);
   PhotonOptions po = x.photon;
   po.photons = 1 << 21;
   po.photons_per_batch = 1 << 16;
   const RadiativeSolution photons = trace_photons(x.world, x.views, po);
   expect_agree(radiosity.brf, photons.brf_estimates, "radiosity vs photons");
-  // The replicates' spread is in the error bars: one replicate's share of it (the error of the mean times
-  // sqrt(4)) is larger than the sensor's error of a single run, which leaves the solution's noise out.
-  double spread = 0, sensor = 0;
-  const SolverRun one = solve_and_sense(*make_solvers(x).front(), f.load("  mesh: {file: soil.obj}", ""), x.world);
-  for (std::size_t v = 0; v < one.brf.size(); ++v) {
-    spread += radiosity.brf[v].bands[1].standard_error;
-    sensor += one.brf[v].bands[1].standard_error;
+  // The replicates' spread is in the error bars: in the NIR, where the solution's own noise is about as
+  // large as the sensor's (bench/radiosity/noise_bench), they are wider than those of one solution with the
+  // whole budget, which are the sensor's alone.
+  double two = 0, one = 0;
+  const Experiment single = f.load("  mesh: {file: soil.obj}", "replicates: 1");
+  const SolverRun alone = solve_and_sense(*make_solvers(single).front(), single, single.world);
+  for (std::size_t v = 0; v < alone.brf.size(); ++v) {
+    two += radiosity.brf[v].bands[1].standard_error;
+    one += alone.brf[v].bands[1].standard_error;
   }
-  EXPECT_GT(2 * spread, sensor);
+  std::printf("NIR stderr summed over views: %.5f with two replicates, %.5f with one\n", two, one);
+  EXPECT_GT(two, 1.1 * one);
 }
 
 TEST(Elements, ACoarseGroundGivesTheBrfOfAFineOne) {
   const LargeFaces f;
-  const Experiment coarse = f.load("  ground: {facet: 2}", "replicates: 4");
-  const Experiment fine = f.load("  ground: {facet: 0.05}", "replicates: 4");
+  const Experiment coarse = f.load("  ground: {facet: 2}", "");
+  const Experiment fine = f.load("  ground: {facet: 0.05}", "");
   EXPECT_EQ(coarse.world.elements().patches, 2401u);  // one facet for the tile
   EXPECT_TRUE(coarse.world.elements().split());
   const SolverRun a = solve_and_sense(*make_solvers(coarse).front(), coarse, coarse.world);

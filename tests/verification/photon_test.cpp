@@ -189,17 +189,55 @@ TEST(Photon, ResultsDoNotDependOnThreadCount) {
 
 namespace {
 
-// Radiosity (with its BRF sensor) and photons on the same scene and optics, for each light: every band and
-// view within 3 combined standard errors or 1% of the BRF, whichever is larger; albedo and absorbed fraction
-// per component within 0.5% of the incident flux (0.005). Any scene: a random canopy here, the paper's aspen
-// stands when they exist.
-// The lights are each in turn the sources of `scene` (its own optics and light are replaced).
+// A radiosity BRF and energy budget against the photons' on the same scene and sources: every band and view
+// within 3 combined standard errors or `floor` of the BRF, whichever is larger; albedo and absorbed fraction
+// per component within 0.5% of the incident flux (0.005); the photons' budget closes within its noise.
+void expect_agree_with_photons(const Scene& s, const BandSet& bands, const std::vector<BrfView>& brf_rad,
+                               const EnergyBudget& rad, const RadiativeSolution& pho, double floor) {
+  double worst = 0, worst_rel = 0;
+  for (const SolverComparison& c : compare_solvers(brf_rad, pho.brf_estimates)) {
+    const double rel = c.difference / c.brf_photon;
+    std::printf("%-6s vza %+5.1f: radiosity %.5f photon %.5f diff %+.5f (%+.2f%%, %.2f sigma, se %.5f)\n",
+                bands[c.band].name.c_str(), c.view.vza_deg, c.brf_radiosity, c.brf_photon, c.difference, 100 * rel,
+                c.sigmas(), c.combined_stderr);
+    worst = std::max(worst, c.sigmas());
+    worst_rel = std::max(worst_rel, std::abs(rel));
+    EXPECT_LE(std::abs(c.difference), std::max(3 * c.combined_stderr, floor * c.brf_photon))
+        << bands[c.band].name << " vza " << c.view.vza_deg;
+  }
+  std::printf("BRF: worst %.2f combined standard errors, worst relative difference %.2f%%\n", worst, 100 * worst_rel);
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const double ar = rad.albedo(b), ap = pho.energy.albedo(b);
+    std::printf("%-6s albedo %.5f / %.5f +- %.5f (%+.5f)", bands[b].name.c_str(), ar, ap, pho.energy.albedo_stderr[b],
+                ar - ap);
+    EXPECT_NEAR(ar, ap, 0.005) << bands[b].name;
+    for (std::size_t c = 0; c < s.components().size(); ++c) {
+      const double xr = rad.absorbed_fraction(c, b), xp = pho.energy.absorbed_fraction(c, b);
+      std::printf("; %s %.5f / %.5f +- %.5f (%+.5f)", s.components()[c].c_str(), xr, xp,
+                  pho.energy.absorbed_stderr[c][b], xr - xp);
+      EXPECT_NEAR(xr, xp, 0.005) << bands[b].name << " " << s.components()[c];
+    }
+    // The photons' budget closes within its noise (the roulette conserves energy on average).
+    const double closure = pho.energy.closure(b) / pho.energy.incident[b];
+    std::printf("; photon closure %+.1e\n", closure);
+    EXPECT_LT(std::abs(closure), 5 * std::hypot(pho.energy.albedo_stderr[b], pho.energy.absorbed_stderr[0][b],
+                                                pho.energy.absorbed_stderr[1][b]));
+  }
+}
+
+void print_photon_work(const RadiativeSolution& pho) {
+  std::printf("photon: %llu photons, %llu collisions, %llu path + %llu visibility rays, %.1f s\n",
+              (unsigned long long)pho.photon->photons, (unsigned long long)pho.photon->collisions,
+              (unsigned long long)pho.photon->path_rays, (unsigned long long)pho.photon->visibility_rays,
+              pho.photon->seconds);
+}
+
+// Radiosity (with its BRF sensor) and photons on the same scene and optics, for each light in turn as the
+// sources of `scene` (its own optics and light are replaced), within 1% or 3 combined standard errors.
 void expect_solvers_agree(const RadiativeScene& scene, const OpticalTable& t, const std::vector<Illumination>& lights,
                           const std::vector<ViewDirection>& views, const RadiosityOptions& ro,
                           const BrfSensorOptions& so, const PhotonOptions& po) {
-  const Scene& s = scene.geometry();
   RadiositySolver solver(ro);
-  const BandSet& bands = t.bands();
   for (const Illumination& l : lights) {
     std::printf("sun zenith %g, diffuse fraction %g\n", l.sun_zenith_deg, l.diffuse_fraction);
     const RadiativeScene world = scene.with_sources(t, l);
@@ -208,39 +246,8 @@ void expect_solvers_agree(const RadiativeScene& scene, const OpticalTable& t, co
     ASSERT_TRUE(rad.radiosity->converged);
     const auto brf_rad = compute_brf(world, rad, views, so);
     const RadiativeSolution pho = trace(world, views, po);
-    std::printf("photon: %llu photons, %llu collisions, %llu path + %llu visibility rays, %.1f s\n",
-                (unsigned long long)pho.photon->photons, (unsigned long long)pho.photon->collisions,
-                (unsigned long long)pho.photon->path_rays, (unsigned long long)pho.photon->visibility_rays,
-                pho.photon->seconds);
-    double worst = 0, worst_rel = 0;
-    for (const SolverComparison& c : compare_solvers(brf_rad, pho.brf_estimates)) {
-      const double rel = c.difference / c.brf_photon;
-      std::printf("%-6s vza %+5.1f: radiosity %.5f photon %.5f diff %+.5f (%+.2f%%, %.2f sigma, se %.5f)\n",
-                  bands[c.band].name.c_str(), c.view.vza_deg, c.brf_radiosity, c.brf_photon, c.difference, 100 * rel,
-                  c.sigmas(), c.combined_stderr);
-      worst = std::max(worst, c.sigmas());
-      worst_rel = std::max(worst_rel, std::abs(rel));
-      EXPECT_LE(std::abs(c.difference), std::max(3 * c.combined_stderr, 0.01 * c.brf_photon))
-          << bands[c.band].name << " vza " << c.view.vza_deg;
-    }
-    std::printf("BRF: worst %.2f combined standard errors, worst relative difference %.2f%%\n", worst, 100 * worst_rel);
-    for (std::size_t b = 0; b < bands.size(); ++b) {
-      const double ar = rad.energy.albedo(b), ap = pho.energy.albedo(b);
-      std::printf("%-6s albedo %.5f / %.5f +- %.5f (%+.5f)", bands[b].name.c_str(), ar, ap, pho.energy.albedo_stderr[b],
-                  ar - ap);
-      EXPECT_NEAR(ar, ap, 0.005) << bands[b].name;
-      for (std::size_t c = 0; c < s.components().size(); ++c) {
-        const double xr = rad.energy.absorbed_fraction(c, b), xp = pho.energy.absorbed_fraction(c, b);
-        std::printf("; %s %.5f / %.5f +- %.5f (%+.5f)", s.components()[c].c_str(), xr, xp,
-                    pho.energy.absorbed_stderr[c][b], xr - xp);
-        EXPECT_NEAR(xr, xp, 0.005) << bands[b].name << " " << s.components()[c];
-      }
-      // The photons' budget closes within its noise (the roulette conserves energy on average).
-      const double closure = pho.energy.closure(b) / pho.energy.incident[b];
-      std::printf("; photon closure %+.1e\n", closure);
-      EXPECT_LT(std::abs(closure), 5 * std::hypot(pho.energy.albedo_stderr[b], pho.energy.absorbed_stderr[0][b],
-                                                  pho.energy.absorbed_stderr[1][b]));
-    }
+    print_photon_work(pho);
+    expect_agree_with_photons(scene.geometry(), t.bands(), brf_rad, rad.energy, pho, 0.01);
   }
 }
 
@@ -322,15 +329,18 @@ TEST(Photon, RunWithBothSolversWritesTheComparison) {
 }
 
 TEST(Photon, AgreesWithRadiosityOnThePapersScenes) {
-  // The acceptance of the photon solver on the study's two 4 m scenes, with the radiosity sensor's final
-  // gather (its default): without it, radiosity's NIR BRF is 1.0-1.2% above the photons' at a few views,
-  // because it takes each seen leaf's mean multiple scattering (docs/photon.md). About 3-4 minutes.
+  // Issue 17's acceptance on the study's two 4 m scenes: radiosity at the default quality, as `sylva run`
+  // makes it (two replicates sharing 64 rays per side, 64 sun samples per element and the sensor's rays;
+  // their error bars cover the solution's noise), within 0.3% or 3 combined standard errors of the photon
+  // tracer in all four bands at every view. About 3 minutes.
   for (const char* file : {"paper-aspen-soil.yaml", "paper-aspen-grass.yaml"}) {
     std::printf("%s\n", file);
-    Experiment x = load_experiment(std::filesystem::path(SYLVA_SOURCE_DIR) / "examples" / file);
-    x.radiosity.form_factors.rays_per_side = 256;
-    x.radiosity.sun_samples = 64;
-    expect_solvers_agree(x.world, x.world.optics(), {x.world.light()}, x.views, x.radiosity, x.sensor,
-                         photons(1 << 18, 4096));
+    const Experiment x = load_experiment(std::filesystem::path(SYLVA_SOURCE_DIR) / "examples" / file);
+    ASSERT_EQ(x.replicates, 2);
+    const SolverRun rad = solve_and_sense(*make_solvers(x).front(), x, x.world);
+    ASSERT_TRUE(rad.solution.radiosity && rad.solution.radiosity->converged);
+    const RadiativeSolution pho = trace(x.world, x.views, photons(1 << 20, 8192));
+    print_photon_work(pho);
+    expect_agree_with_photons(x.world.geometry(), x.bands, rad.brf, rad.solution.energy, pho, 0.003);
   }
 }

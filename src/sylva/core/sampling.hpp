@@ -79,4 +79,10 @@ inline std::pair<int, int> stratified_grid(int n) {
   return {nx, ny};
 }
 
+// The number of samples a request for n gives: n rounded up to the full grid of stratified_grid(n).
+inline int stratified_count(int n) {
+  const auto [nx, ny] = stratified_grid(n);
+  return nx * ny;
+}
+
 }  // namespace sylva

@@ -22,14 +22,17 @@ RunEstimate estimate_run(const Experiment& x) {
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
                   s.outlines().size() * sizeof(std::uint32_t) + primitives * bvh_bytes_per_primitive;
   if (x.solver != SolverKind::photon) {
-    const auto [nx, ny] = stratified_grid(x.radiosity.form_factors.rays_per_side);
-    const std::uint64_t k = std::min(65535, nx * ny);
+    // One replicate's hit lists are alive at a time, each with its share of the rays per side.
+    const RadiosityOptions one = x.radiosity_replicate(0);
+    const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
+    const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
     // Every ray's target while casting, then the inverted lists of at most as many entries.
     e.form_factor_bytes = sides * k * 2 * sizeof(std::uint32_t) + sides * (sizeof(std::uint64_t) + 3 * sizeof(std::uint16_t));
-    // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles.
-    e.solution_bytes = 8 * sides * bands * sizeof(double);
-    e.form_factor_rays = sides * k;
-    e.sun_rays = patches * std::uint64_t(x.radiosity.sun_samples);
+    // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles;
+    // with replicates, four more for each replicate's solution, kept for the BRF, and for their mean.
+    e.solution_bytes = (replicates > 1 ? 8 + 4 * (replicates + 1) : 8) * sides * bands * sizeof(double);
+    e.form_factor_rays = sides * k * replicates;
+    e.sun_rays = patches * std::uint64_t(one.sun_samples) * replicates;
     e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray
   }
   if (x.solver != SolverKind::radiosity) {
@@ -55,9 +58,11 @@ std::string RunEstimate::summary(const ElementMap& elements) const {
 
 void check_run_memory(const Experiment& x) {
   const RunEstimate e = estimate_run(x);
-  check_memory(e.total_bytes(), fmt::format("the run ({}; form factors {} for {} patch sides x {} rays)",
+  const std::string replicates = x.replicates > 1 ? fmt::format(", one of {} replicates at a time", x.replicates) : "";
+  check_memory(e.total_bytes(), fmt::format("the run ({}; form factors {} for {} patch sides x {} rays{})",
                                             e.summary(x.world.elements()), format_bytes(e.form_factor_bytes),
-                                            2 * x.world.geometry().patch_count(), x.radiosity.form_factors.rays_per_side));
+                                            2 * x.world.geometry().patch_count(),
+                                            x.radiosity_replicate(0).form_factors.rays_per_side, replicates));
 }
 
 }  // namespace sylva

@@ -8,6 +8,7 @@
 
 #include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/scene_file.hpp>
+#include <sylva/radiative/replicates.hpp>
 
 namespace sylva {
 namespace {
@@ -156,10 +157,10 @@ void read_solvers(YamlMap& top, Experiment& x) {
   if (top.has("radiosity")) {
     YamlMap r = top.map("radiosity");
     x.radiosity.form_factors.rays_per_side = int(r.get_number_or("rays_per_side", 64, 1, 65025));
-    x.radiosity.sun_samples = int(r.get_number_or("sun_samples", 16, 1, 1 << 20));
+    x.radiosity.sun_samples = int(r.get_number_or("sun_samples", 64, 1, 1 << 20));
     x.radiosity.tolerance = r.get_number_or("tolerance", 1e-6, 1e-12, 0.1);
     x.radiosity.max_iterations = int(r.get_number_or("max_iterations", 10000, 1, 1e7));
-    x.replicates = int(r.get_number_or("replicates", 1, 1, 64));
+    x.replicates = int(r.get_number_or("replicates", 2, 1, 64));
     const std::string size = r.has("element_size") ? r.get<std::string>("element_size") : "auto";
     if (size == "off") x.element_size = 0;
     else if (size != "auto") x.element_size = r.get_number_or("element_size", 0, 1e-4, 1e4);
@@ -298,5 +299,20 @@ Experiment load_experiment(const std::filesystem::path& file) {
   x.name = file.stem().string();
   return x;
 }
+
+namespace {
+
+int share(int total, int replicates) { return (total + replicates - 1) / replicates; }
+
+}  // namespace
+
+RadiosityOptions Experiment::radiosity_replicate(int r) const {
+  RadiosityOptions o = radiosity;
+  o.form_factors.rays_per_side = share(radiosity.form_factors.rays_per_side, replicates);
+  o.sun_samples = share(radiosity.sun_samples, replicates);
+  o.form_factors.seed = replicate_seed(radiosity.form_factors.seed, r);
+  return o;
+}
+
 
 }  // namespace sylva

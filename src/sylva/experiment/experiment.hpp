@@ -43,9 +43,10 @@ struct Experiment {
   // radiosity.element_size: patches larger than this (m, squared) are split into elements for every
   // solver (scene/elements.hpp); < 0: automatic (auto_element_size), 0: off. element_size_m is the size used.
   double element_size = -1, element_size_m = 0;
-  // radiosity.replicates: independent radiosity solutions (form factors, sunlit fractions and sensor from
-  // other streams) whose spread is the BRF's standard error; 1: the sensor's error alone.
-  int replicates = 1;
+  // radiosity.replicates: R independent radiosity solutions (form factors and sunlit fractions from other
+  // streams, each with 1/R of the rays) whose spread puts the solution's noise in the BRF's standard
+  // error; 1: the sensor's error alone (radiative/replicates.hpp).
+  int replicates = 2;
   PhotonOptions photon;
   BrfSensorOptions sensor;
   std::vector<ViewDirection> views;
@@ -53,6 +54,11 @@ struct Experiment {
   double grid_zenith_step = 5, grid_azimuth_step = 15;  // hemisphere: the grid's spacing, degrees
   std::vector<ImageSpec> images;
   SceneReport scene_report;
+
+  // Replicate r in [0, replicates): 1/R of the form-factor rays per side and of the sun samples (rounded
+  // up), from streams of its own; replicate 0 of one is the options as read. The sensor is not split: it
+  // takes the BRF once, over the replicates' mean (experiment/run.hpp).
+  RadiosityOptions radiosity_replicate(int r) const;
 };
 
 // Reads and validates a whole experiment; InputError names file:line:column, key and value.

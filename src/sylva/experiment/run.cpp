@@ -270,29 +270,23 @@ SolverRun sense(Solver& solver, const std::vector<ViewDirection>& views, const B
 }  // namespace
 
 SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
-  SolverRun first = sense(solver, x.views, x.sensor, scene);
-  if (x.replicates < 2 || !first.solution.radiosity) return first;
-  // Replicates 1 .. R - 1 from other streams; the mean solution and the BRF spread over all R.
-  std::vector<RadiativeSolution> solutions;
-  std::vector<std::vector<BrfView>> brf;
-  double seconds_brf = first.seconds_brf;
-  solutions.push_back(std::move(first.solution));
-  brf.push_back(std::move(first.brf));
-  for (int r = 1; r < x.replicates; ++r) {
-    RadiosityOptions o = x.radiosity;
-    o.form_factors.seed = replicate_seed(x.radiosity.form_factors.seed, r);
-    BrfSensorOptions so = x.sensor;
-    so.seed = replicate_seed(x.sensor.seed, r);
-    RadiositySolver replicate(o);
-    SolverRun run = sense(replicate, x.views, so, scene);
-    seconds_brf += run.seconds_brf;
-    solutions.push_back(std::move(run.solution));
-    brf.push_back(std::move(run.brf));
+  if (x.replicates < 2 || !dynamic_cast<RadiositySolver*>(&solver)) return sense(solver, x.views, x.sensor, scene);
+  // R solutions, each with its share of the rays and streams of its own, solved one at a time (one set
+  // of hit lists alive); then one BRF over their mean with the whole sensor budget, which also follows
+  // each replicate along the same rays for the solution's noise.
+  SolutionAverage mean;
+  std::vector<RadiativeSolution> replicates;
+  for (int r = 0; r < x.replicates; ++r) {
+    RadiositySolver replicate(x.radiosity_replicate(r));
+    replicates.push_back(replicate.solve(scene, x.views));
+    mean.add(replicates.back());
   }
   SolverRun out;
-  out.solution = mean_solution(solutions);
-  out.brf = combine_brf(brf);
-  out.seconds_brf = seconds_brf;
+  out.solution = mean.mean();
+  const auto t0 = Clock::now();
+  out.brf = compute_brf(scene, out.solution, x.views, x.sensor, replicates);
+  add_solution_noise(out.brf);
+  out.seconds_brf = since(t0);
   return out;
 }
 

@@ -1,5 +1,8 @@
 #include <sylva/radiative/replicates.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include <sylva/core/error.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/statistics.hpp>
@@ -12,20 +15,40 @@ void add_scaled(std::vector<double>& to, const std::vector<double>& v, double w)
   for (std::size_t i = 0; i < v.size(); ++i) to[i] += w * v[i];
 }
 
-EnergyBudget mean_energy(const std::vector<RadiativeSolution>& reps) {
-  const double w = 1.0 / double(reps.size());
-  EnergyBudget e;
-  e.components = reps.front().energy.components;
-  e.absorbed.resize(reps.front().energy.absorbed.size());
-  for (const RadiativeSolution& r : reps) {
-    add_scaled(e.nominal_incident, r.energy.nominal_incident, w);
-    add_scaled(e.incident, r.energy.incident, w);
-    add_scaled(e.reflected, r.energy.reflected, w);
-    add_scaled(e.lost, r.energy.lost, w);
-    add_scaled(e.unconverged, r.energy.unconverged, w);
-    for (std::size_t c = 0; c < e.absorbed.size(); ++c) add_scaled(e.absorbed[c], r.energy.absorbed[c], w);
-  }
-  return e;
+// The budget's flux terms (not its standard errors: a radiosity budget has none).
+template <class F>
+void for_each_flux(EnergyBudget& e, const EnergyBudget* other, F&& f) {
+  f(e.nominal_incident, other ? &other->nominal_incident : nullptr);
+  f(e.incident, other ? &other->incident : nullptr);
+  f(e.reflected, other ? &other->reflected : nullptr);
+  f(e.lost, other ? &other->lost : nullptr);
+  f(e.unconverged, other ? &other->unconverged : nullptr);
+  for (std::size_t c = 0; c < e.absorbed.size(); ++c) f(e.absorbed[c], other ? &other->absorbed[c] : nullptr);
+}
+
+void add_energy(EnergyBudget& sum, const EnergyBudget& e) {
+  SYLVA_CHECK(sum.absorbed.size() == e.absorbed.size(), "replicates with other components");
+  for_each_flux(sum, &e, [](std::vector<double>& to, const std::vector<double>* v) { add_scaled(to, *v, 1.0); });
+}
+
+void scale_energy(EnergyBudget& e, double w) {
+  for_each_flux(e, nullptr, [w](std::vector<double>& v, const std::vector<double>*) {
+    for (double& x : v) x *= w;
+  });
+}
+
+void add_report(RadiosityReport& sum, const RadiosityReport& r) {
+  sum.rays_per_side += r.rays_per_side;
+  sum.iterations = std::max(sum.iterations, r.iterations);
+  sum.converged = sum.converged && r.converged;
+  for (std::size_t b = 0; b < sum.residual.size() && b < r.residual.size(); ++b)
+    sum.residual[b] = std::max(sum.residual[b], r.residual[b]);
+  sum.form_factor_rays += r.form_factor_rays;
+  sum.sun_rays += r.sun_rays;
+  sum.form_factor_bytes = std::max(sum.form_factor_bytes, r.form_factor_bytes);
+  sum.seconds_form_factors += r.seconds_form_factors;
+  sum.seconds_sun += r.seconds_sun;
+  sum.seconds_iteration += r.seconds_iteration;
 }
 
 }  // namespace
@@ -34,53 +57,53 @@ std::uint64_t replicate_seed(std::uint64_t seed, int replicate) {
   return replicate == 0 ? seed : mix64(seed ^ mix64(0x7265706c6963ULL + std::uint64_t(replicate)));
 }
 
-RadiativeSolution mean_solution(const std::vector<RadiativeSolution>& reps) {
-  SYLVA_CHECK(!reps.empty(), "no replicates to average");
-  if (reps.size() == 1) return reps.front();
-  const double w = 1.0 / double(reps.size());
-  RadiativeSolution m = reps.front();
-  for (std::vector<double>* v : {&m.irradiance, &m.direct_irradiance, &m.exitance, &m.first_exitance}) v->assign(v->size(), 0.0);
-  std::vector<double> sunlit(m.sunlit.size(), 0.0);
-  for (const RadiativeSolution& r : reps) {
-    add_scaled(m.irradiance, r.irradiance, w);
-    add_scaled(m.direct_irradiance, r.direct_irradiance, w);
-    add_scaled(m.exitance, r.exitance, w);
-    add_scaled(m.first_exitance, r.first_exitance, w);
-    for (std::size_t p = 0; p < sunlit.size(); ++p) sunlit[p] += w * r.sunlit[p];
+void SolutionAverage::add(RadiativeSolution r) {
+  ++m_count;
+  if (!m_sum) {
+    m_sum = std::move(r);
+    return;
   }
-  for (std::size_t p = 0; p < sunlit.size(); ++p) m.sunlit[p] = float(sunlit[p]);
-  m.energy = mean_energy(reps);
+  RadiativeSolution& m = *m_sum;
+  SYLVA_CHECK(m.exitance.size() == r.exitance.size() && m.sunlit.size() == r.sunlit.size(),
+              "replicates of different scenes");
+  add_scaled(m.irradiance, r.irradiance, 1.0);
+  add_scaled(m.direct_irradiance, r.direct_irradiance, 1.0);
+  add_scaled(m.exitance, r.exitance, 1.0);
+  add_scaled(m.first_exitance, r.first_exitance, 1.0);
+  for (std::size_t p = 0; p < m.sunlit.size(); ++p) m.sunlit[p] += r.sunlit[p];
+  add_energy(m.energy, r.energy);
+  if (m.radiosity && r.radiosity) add_report(*m.radiosity, *r.radiosity);
+}
+
+RadiativeSolution SolutionAverage::mean() const {
+  SYLVA_CHECK(m_sum.has_value(), "no replicates to average");
+  RadiativeSolution m = *m_sum;
+  if (m_count == 1) return m;
+  const double w = 1.0 / double(m_count);
+  for (std::vector<double>* v : {&m.irradiance, &m.direct_irradiance, &m.exitance, &m.first_exitance})
+    for (double& e : *v) e *= w;
+  for (float& e : m.sunlit) e = float(e * w);
+  scale_energy(m.energy, w);
   return m;
 }
 
-std::vector<BrfView> combine_brf(const std::vector<std::vector<BrfView>>& reps) {
-  SYLVA_CHECK(!reps.empty(), "no replicates to combine");
-  if (reps.size() == 1) return reps.front();
-  const std::size_t n = reps.size();
-  std::vector<BrfView> out = reps.front();
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    const auto mean = [&](auto&& get) {
-      double s = 0;
-      for (const auto& r : reps) s += get(r[v]);
-      return s / double(n);
-    };
-    for (std::size_t b = 0; b < out[v].bands.size(); ++b) {
-      BrfBand& o = out[v].bands[b];
-      const MeanError brf = batch_mean(n, [&](std::size_t i) { return reps[i][v].bands[b].brf; });
-      o.brf = brf.mean;
-      o.standard_error = brf.standard_error;
-      o.single_canopy = mean([&](const BrfView& x) { return x.bands[b].single_canopy; });
-      o.single_ground = mean([&](const BrfView& x) { return x.bands[b].single_ground; });
-      o.multiple_and_sky = mean([&](const BrfView& x) { return x.bands[b].multiple_and_sky; });
+void add_solution_noise(std::vector<BrfView>& brf) {
+  if (brf.empty() || brf.front().bands.empty() || brf.front().bands.front().replicate_multiple.size() < 2) return;
+  for (std::size_t b = 0; b < brf.front().bands.size(); ++b) {
+    double variance = 0, multiple2 = 0;
+    for (const BrfView& v : brf) {
+      const BrfBand& x = v.bands[b];
+      SYLVA_CHECK(x.replicate_multiple.size() >= 2, "a view without its replicates' multiple scattering");
+      const MeanError m = batch_mean(x.replicate_multiple.size(), [&](std::size_t r) { return x.replicate_multiple[r]; });
+      variance += m.standard_error * m.standard_error;
+      multiple2 += x.multiple_and_sky * x.multiple_and_sky;
     }
-    ViewFractions& f = out[v].fractions;
-    f.sunlit_leaf = mean([](const BrfView& x) { return x.fractions.sunlit_leaf; });
-    f.shaded_leaf = mean([](const BrfView& x) { return x.fractions.shaded_leaf; });
-    f.sunlit_soil = mean([](const BrfView& x) { return x.fractions.sunlit_soil; });
-    f.shaded_soil = mean([](const BrfView& x) { return x.fractions.shaded_soil; });
-    f.other = mean([](const BrfView& x) { return x.fractions.other; });
+    const double phi = multiple2 > 0 ? variance / multiple2 : 0.0;
+    for (BrfView& v : brf) {
+      BrfBand& x = v.bands[b];
+      x.standard_error = std::sqrt(x.standard_error * x.standard_error + phi * x.multiple_and_sky * x.multiple_and_sky);
+    }
   }
-  return out;
 }
 
 }  // namespace sylva

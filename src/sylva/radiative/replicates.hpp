@@ -1,9 +1,11 @@
 #pragma once
 // Independent replicates of a stochastic solution (radiosity's form factors and sunlit fractions drawn
-// from other streams) and their combination: the mean solution and a BRF whose standard error is the
-// spread of the replicates' BRFs, so that it covers the solution's own noise as well as the sensor's.
+// from other streams, each with its share of the run's rays) and their combination: the mean solution,
+// and a BRF whose standard error covers the solution's own noise as well as the sensor's
+// (docs/physics.md, "The error bars of the solution").
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <sylva/radiative/solution.hpp>
@@ -13,12 +15,28 @@ namespace sylva {
 // The seed of replicate r: the given one for r = 0 (one replicate is the run without replicates).
 std::uint64_t replicate_seed(std::uint64_t seed, int replicate);
 
-// The mean of solutions of the same scene: every per-side field, the sunlit fractions and the energy
-// budget averaged (a budget that closes for each closes for the mean); the first's report and name.
-RadiativeSolution mean_solution(const std::vector<RadiativeSolution>& replicates);
+// The mean of solutions of the same scene, added one at a time so that only the running sum and the
+// solution being added are held: every per-side field, the sunlit fractions and the energy budget are
+// averaged (a budget that closes for each closes for the mean). The radiosity report sums the replicates'
+// rays, rays per side and seconds; its iterations and hit-list bytes are the largest replicate's.
+class SolutionAverage {
+ public:
+  void add(RadiativeSolution solution);
+  std::size_t count() const { return m_count; }
+  // Throws InternalError when nothing was added.
+  RadiativeSolution mean() const;
 
-// Per view and band: the mean BRF and parts, and the standard error of the mean over the replicates
-// (n >= 2; one replicate is returned as it is, its error the sensor's alone).
-std::vector<BrfView> combine_brf(const std::vector<std::vector<BrfView>>& replicates);
+ private:
+  std::optional<RadiativeSolution> m_sum;
+  std::size_t m_count = 0;
+};
+
+// Puts the solution's noise into BRFs taken from the mean of R >= 2 replicates, each band carrying the
+// replicates' multiple scattering along the same rays (BrfBand::replicate_multiple). The solution enters
+// the BRF only through the multiple scattering M (the single scattering is the sensor's own shadow rays),
+// and along the same rays the replicates differ by the solution's noise alone; its variance, as a share
+// phi of M^2, is pooled over the views of each band: phi = sum_v var_r(M_r,v) / R over sum_v M_v^2. The
+// standard error becomes sqrt(se_sensor^2 + phi M^2). Views without replicate values are left as they are.
+void add_solution_noise(std::vector<BrfView>& brf);
 
 }  // namespace sylva

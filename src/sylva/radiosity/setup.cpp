@@ -3,6 +3,7 @@
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
+#include <sylva/core/sampling.hpp>
 
 namespace sylva::radiosity_detail {
 
@@ -17,8 +18,8 @@ const DirectSun& GeometryCache::direct_sun(const RadiativeScene& scene, const Ra
   const Vec3 sun = scene.light().sun_direction();
   if (!m_sun_scene || !m_sun_scene->shares_geometry(scene) || length(m_sun_scene->light().sun_direction() - sun) > 1e-12) {
     const auto t0 = Clock::now();
-    Progress progress("sunlit fractions", std::uint64_t(scene.geometry().patch_count()) * o.sun_samples, "rays");
-    m_direct = compute_direct_sun(scene, o.sun_samples, o.form_factors.seed, &progress);
+    Progress progress("sunlit fractions", std::uint64_t(scene.geometry().patch_count()) * stratified_count(o.sun_samples), "rays");
+    m_direct = compute_direct_sun(scene, o.sun_samples, o.sun_seed ? o.sun_seed : o.form_factors.seed, &progress);
     m_sun_scene = scene;
     m_seconds_sun = seconds_since(t0);
   }

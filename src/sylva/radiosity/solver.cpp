@@ -1,10 +1,13 @@
 #include <sylva/radiosity/solver.hpp>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
+#include <sylva/core/sampling.hpp>
 #include <sylva/radiosity/setup.hpp>
 
 namespace sylva {
@@ -155,7 +158,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   const std::vector<std::uint8_t> emits = radiosity_detail::emitting_sides(scene);
   if (m_cache->needs_form_factors(scene, emits)) {
     const auto t0 = Clock::now();
-    Progress progress("form factors", std::uint64_t(2 * n) * m_options.form_factors.rays_per_side, "rays");
+    Progress progress("form factors", std::uint64_t(2 * n) * std::min(65535, stratified_count(m_options.form_factors.rays_per_side)), "rays");
     m_ff = std::make_unique<FormFactors>(FormFactors::build(scene, m_options.form_factors, emits, &progress));
     m_seconds_ff = seconds_since(t0);
   }

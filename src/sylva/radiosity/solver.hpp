@@ -29,7 +29,8 @@ class GeometryCache;
 
 struct RadiosityOptions {
   FormFactorOptions form_factors;  // rays per side and seed
-  int sun_samples = 16;            // shadow rays per patch, stratified
+  int sun_samples = 64;            // shadow rays per patch, stratified
+  std::uint64_t sun_seed = 0;      // the shadow rays' streams; 0 takes the form factors' seed
   double tolerance = 1e-6;         // relative change of total exitance that ends the iteration
   int max_iterations = 10000;
 

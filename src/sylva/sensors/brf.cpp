@@ -16,9 +16,11 @@ namespace {
 // One batch of one view: sums of pi L / E_h per band over its rays, and what the rays saw.
 struct Accum {
   std::vector<double> total, single_canopy, single_ground, multiple;
+  std::vector<double> replicate_multiple;  // [replicate * bands + band]
   ViewFractions seen;  // counts of rays, turned into fractions at the end
   int rays = 0;
-  explicit Accum(std::size_t nb) : total(nb), single_canopy(nb), single_ground(nb), multiple(nb) {}
+  Accum(std::size_t nb, std::size_t replicates)
+      : total(nb), single_canopy(nb), single_ground(nb), multiple(nb), replicate_multiple(replicates * nb) {}
 };
 
 // The ray toward a stratified point u of the view's footprint.
@@ -39,7 +41,8 @@ Ray view_ray(const BrfSensorOptions& o, const Tile& tile, double z_top, const Ve
   return r;
 }
 
-void add_sample(const RadianceSample& rs, const std::vector<double>& single, const std::vector<double>& multiple, Accum& a) {
+void add_sample(const RadianceSample& rs, const std::vector<double>& single, const std::vector<double>& multiple,
+                const std::vector<double>& replicate_multiple, Accum& a) {
   if (rs.kind == RadianceSample::Kind::none) {
     a.seen.other += 1;
     return;
@@ -52,6 +55,7 @@ void add_sample(const RadianceSample& rs, const std::vector<double>& single, con
     (soil ? a.single_ground : a.single_canopy)[b] += single[b];
     a.multiple[b] += multiple[b];
   }
+  for (std::size_t i = 0; i < replicate_multiple.size(); ++i) a.replicate_multiple[i] += replicate_multiple[i];
 }
 
 // The view's BRF from its batches: the parts over all rays, the standard error from the batches' spread.
@@ -71,6 +75,12 @@ BrfView reduce_view(const ViewDirection& view, std::span<const Accum> batches, s
     r.single_canopy /= n_total;
     r.single_ground /= n_total;
     r.multiple_and_sky /= n_total;
+    const std::size_t replicates = batches.front().replicate_multiple.size() / nb;
+    r.replicate_multiple.assign(replicates, 0.0);
+    for (std::size_t k = 0; k < replicates; ++k) {
+      for (const Accum& a : batches) r.replicate_multiple[k] += a.replicate_multiple[k * nb + b];
+      r.replicate_multiple[k] /= n_total;
+    }
     r.brf = r.single_canopy + r.single_ground + r.multiple_and_sky;
     r.standard_error =
         batch_standard_error(batches.size(), r.brf, [&](std::size_t g) { return batches[g].total[b] / batches[g].rays; });
@@ -100,9 +110,10 @@ void BrfSensorOptions::validate() const {
 }
 
 std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSolution& sol,
-                                 std::span<const ViewDirection> views, const BrfSensorOptions& o) {
+                                 std::span<const ViewDirection> views, const BrfSensorOptions& o,
+                                 std::span<const RadiativeSolution> replicates) {
   o.validate();
-  const RadianceField field(scene, sol, o.gather_rays);
+  const RadianceField field(scene, sol, o.gather_rays, replicates);
   const std::size_t nb = field.bands();
   const Tile& tile = scene.geometry().tile();
   const int per_batch = (o.rays_per_view + o.batches - 1) / o.batches;
@@ -110,21 +121,23 @@ std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSol
   const std::pair<int, int> grid = stratified_grid(per_batch);
   const int nx = grid.first, ny = grid.second;
   const std::size_t tasks = views.size() * std::size_t(o.batches);
-  std::vector<Accum> acc(tasks, Accum(nb));
+  std::vector<Accum> acc(tasks, Accum(nb, replicates.size()));
 
   // The rays cast: whole stratification grids per batch, which may exceed rays_per_view.
   Progress progress("BRF", std::uint64_t(tasks) * std::uint64_t(nx) * std::uint64_t(ny), "rays");
   parallel_for_chunks(tasks, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(std::size_t(nx) * ny);
-    std::vector<double> single(nb), multiple(nb);
+    std::vector<double> single(nb), multiple(nb), replicate_multiple(nb * replicates.size());
     for (std::size_t task = begin; task < end; ++task) {
       const Vec3 v = views[task / o.batches].direction();
       const Frame vf = Frame::from_normal(v);
       Rng rng = Rng::for_task(o.seed ^ 0x62726673656e73ULL, task);
       stratified_2d(rng, nx, ny, pts);
-      for (const Point2& u : pts)
-        add_sample(field.evaluate(view_ray(o, tile, field.z_top(), v, vf, u), single, multiple, &rng), single, multiple,
+      for (const Point2& u : pts) {
+        const Ray ray = view_ray(o, tile, field.z_top(), v, vf, u);
+        add_sample(field.evaluate(ray, single, multiple, &rng, replicate_multiple), single, multiple, replicate_multiple,
                    acc[task]);
+      }
       acc[task].rays = int(pts.size());
     }
     progress.add(std::uint64_t(end - begin) * pts.size());

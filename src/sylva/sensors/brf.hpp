@@ -44,7 +44,10 @@ struct BrfSensorOptions {
 };
 
 // The BRF toward each view, from the radiance field of `solution` (any solver's). Shows progress.
+// With `replicates` (independent solutions whose mean `solution` is), every band also carries each
+// replicate's multiple scattering along the same rays (BrfBand::replicate_multiple).
 std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSolution& solution,
-                                 std::span<const ViewDirection> views, const BrfSensorOptions& options);
+                                 std::span<const ViewDirection> views, const BrfSensorOptions& options,
+                                 std::span<const RadiativeSolution> replicates = {});
 
 }  // namespace sylva

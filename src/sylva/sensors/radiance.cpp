@@ -11,7 +11,11 @@
 namespace sylva {
 
 RadianceField::RadianceField(const RadiativeScene& scene, const RadiativeSolution& solution, int gather_rays)
-    : m_scene(scene), m_caster(scene.caster()), m_sol(solution), m_sun(scene.light().sun_direction()),
+    : RadianceField(scene, solution, gather_rays, {}) {}
+
+RadianceField::RadianceField(const RadiativeScene& scene, const RadiativeSolution& solution, int gather_rays,
+                             std::span<const RadiativeSolution> replicates)
+    : m_scene(scene), m_caster(scene.caster()), m_sol(solution), m_reps(replicates), m_sun(scene.light().sun_direction()),
       m_nb(scene.bands().size()), m_gather(gather_rays) {
   if (gather_rays < 0 || gather_rays > 4096)
     throw InputError(fmt::format("final gather rays {} is outside [0, 4096]", gather_rays));
@@ -22,6 +26,9 @@ RadianceField::RadianceField(const RadiativeScene& scene, const RadiativeSolutio
   SYLVA_CHECK(solution.exitance.size() == values && solution.first_exitance.size() == values,
               "a solution of {} side-band values with {} exitances and {} first exitances", values,
               solution.exitance.size(), solution.first_exitance.size());
+  for (const RadiativeSolution& r : replicates)
+    SYLVA_CHECK(r.exitance.size() == values && r.first_exitance.size() == values,
+                "a replicate of {} exitances for a solution of {} side-band values", r.exitance.size(), values);
   const Illumination& light = scene.light();
   for (std::size_t b = 0; b < m_nb; ++b) {
     m_sun_over_eh.push_back(light.sun_normal_irradiance(b) / light.horizontal(b));
@@ -32,75 +39,118 @@ RadianceField::RadianceField(const RadiativeScene& scene, const RadiativeSolutio
   m_z_top = box.empty() ? 1.0 : box.hi.z + 1.0;
 }
 
-void RadianceField::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd) const {
+bool RadianceField::direct(const Hit& h, std::span<double> out) const {
+  const ComponentOptics& c = m_scene.optics_of(h.patch);
+  // The side seen is the side the ray arrived on; the sun lights it, or the other side.
+  const double cn = dot(h.normal, m_sun);
+  const bool sun_on_seen_side = h.side == Side::front ? cn > 0 : cn < 0;
+  const bool lit = cn != 0 && !m_caster.occluded(Ray::leaving(h.surface_point(), m_sun));
+  const SideOptics& seen = c.side(h.side);
+  const SideOptics& other = c.side(opposite(h.side));
+  for (std::size_t b = 0; b < m_nb; ++b) {
+    const double chi = sun_on_seen_side ? seen.reflectance[b] : other.transmittance[b];
+    out[b] = lit ? m_sun_over_eh[b] * std::abs(cn) * chi : 0.0;
+  }
+  return lit && sun_on_seen_side;
+}
+
+void RadianceField::patch_multiple(const RadiativeSolution& s, std::size_t idx, std::span<double> out) const {
+  for (std::size_t b = 0; b < m_nb; ++b) out[b] = (s.exitance[idx + b] - s.first_exitance[idx + b]) * m_inv_eh[b];
+}
+
+void RadianceField::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd,
+                           std::span<double> hd_reps) const {
   // Cosine-weighted directions: each ray's share of the irradiance is pi L / m = B / m for a Lambertian
-  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi). A ray returned to the point
-  // (HitKind::returned, a porous facet) brings nothing: the light from there does not interact here.
+  // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi). The light the sun scatters
+  // once at the point a ray meets is that point's own (a shadow ray decides), not its patch's mean B1:
+  // the sunlit parts of a leaf are its exposed ones, which the patch mean would spread over the leaf.
+  // A ray returned to the point (HitKind::returned, a porous facet) brings nothing: the light from there
+  // does not interact here; a side that re-emits keeps its patch mean B.
   const Frame f = Frame::from_normal(n);
   const double w = 1.0 / m_gather;
+  thread_local std::vector<double> single, part;
+  single.assign(m_nb, 0.0);
+  part.assign(m_nb, 0.0);
+  const auto add = [&](std::span<double> to, const RadiativeSolution& s, std::size_t idx, bool re_emits) {
+    patch_multiple(s, idx, part);
+    for (std::size_t b = 0; b < m_nb; ++b)
+      to[b] += w * (re_emits ? s.exitance[idx + b] * m_inv_eh[b] : part[b] + single[b]);
+  };
   for (int k = 0; k < m_gather; ++k) {
     const Vec3 d = f.to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
     const Hit h = m_caster.intersect(Ray::leaving(sp, d));
     if (h.hit()) {
       const std::size_t idx = m_sol.at(h.patch, h.side, 0);
-      for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sol.exitance[idx + b] * m_inv_eh[b];
+      const std::size_t s = m_sol.side(h.patch, h.side);
+      const bool re_emits = m_sol.re_emits(s) || m_sol.re_emits(s ^ 1u);
+      if (!re_emits) direct(h, single);
+      add(hd, m_sol, idx, re_emits);
+      for (std::size_t r = 0; r < m_reps.size(); ++r) add(hd_reps.subspan(r * m_nb, m_nb), m_reps[r], idx, re_emits);
     } else if (h.kind == HitKind::sky) {
       for (std::size_t b = 0; b < m_nb; ++b) hd[b] += w * m_sky_over_eh[b];
+      for (std::size_t r = 0; r < m_reps.size(); ++r)
+        for (std::size_t b = 0; b < m_nb; ++b) hd_reps[r * m_nb + b] += w * m_sky_over_eh[b];
     }
   }
 }
 
-RadianceSample RadianceField::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng) const {
+void RadianceField::seen_mean(const RadiativeSolution& s, const Hit& h, std::span<const double> single, bool re_emits,
+                              std::span<double> out) const {
+  const std::size_t idx = s.at(h.patch, h.side, 0);
+  patch_multiple(s, idx, out);
+  // A side whose rays come back to it (a porous facet) emits its light again, r = f / (1 - f) times what
+  // it first scatters. The gather would need the share returned at the point, which a ray or two cannot
+  // tell, so the solution's patch mean is used there; but the single scattering emitted again is the
+  // point's own, not the patch's mean (it is where the light was scattered).
+  if (!re_emits) return;
+  const double r = m_sol.re_emission[m_sol.side(h.patch, h.side)] - 1;
+  for (std::size_t b = 0; b < m_nb; ++b)
+    out[b] = std::max(0.0, out[b] + r * (single[b] - s.first_exitance[idx + b] * m_inv_eh[b]));
+}
+
+void RadianceField::gathered(const Hit& h, const ComponentOptics& c, Rng& rng, std::span<double> multiple,
+                             std::span<double> reps) const {
+  // B - B1 at the point: rho_s H_d(s) + tau H_d(-s), H_d the diffuse (sky and scattered) irradiance.
+  const SurfacePoint sp = h.surface_point();
+  const Vec3 n_seen = h.side == Side::front ? sp.normal : -sp.normal;
+  const SideOptics& seen = c.side(h.side);
+  const SideOptics& other = c.side(opposite(h.side));
+  thread_local std::vector<double> hd, hd_reps;
+  const auto side = [&](const Vec3& n, const BandValues& coefficient, bool first) {
+    hd.assign(m_nb, 0.0);
+    hd_reps.assign(reps.size(), 0.0);
+    gather(sp, n, rng, hd, hd_reps);
+    for (std::size_t b = 0; b < m_nb; ++b) multiple[b] = (first ? 0.0 : multiple[b]) + coefficient[b] * hd[b];
+    for (std::size_t i = 0; i < reps.size(); ++i) reps[i] = (first ? 0.0 : reps[i]) + coefficient[i % m_nb] * hd_reps[i];
+  };
+  side(n_seen, seen.reflectance, true);
+  bool transmits = false;
+  for (std::size_t b = 0; b < m_nb; ++b) transmits = transmits || other.transmittance[b] > 0;
+  if (transmits) side(-n_seen, other.transmittance, false);
+}
+
+RadianceSample RadianceField::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng,
+                                       std::span<double> reps) const {
+  SYLVA_CHECK(reps.size() == m_reps.size() * m_nb, "{} replicate values for {} replicates of {} bands", reps.size(),
+              m_reps.size(), m_nb);
   RadianceSample out;
   const Hit h = m_caster.intersect(ray);
   if (!h.hit()) {
-    std::fill(single.begin(), single.end(), 0.0);
-    std::fill(multiple.begin(), multiple.end(), 0.0);
+    for (std::span<double> v : {single, multiple, reps}) std::fill(v.begin(), v.end(), 0.0);
     return out;
   }
   const ComponentOptics& c = m_scene.optics_of(h.patch);
   out.patch = h.patch;
   out.kind = c.one_sided ? RadianceSample::Kind::soil : RadianceSample::Kind::leaf;
-  // The side seen is the side the view ray arrived on; the sun lights it, or the other side.
-  const double cn = dot(h.normal, m_sun);
-  const bool sun_on_seen_side = h.side == Side::front ? cn > 0 : cn < 0;
-  const SurfacePoint sp = h.surface_point();
-  const bool lit = cn != 0 && !m_caster.occluded(Ray::leaving(sp, m_sun));
-  out.sunlit = lit && sun_on_seen_side;
-  const std::size_t idx = m_sol.at(h.patch, h.side, 0);
-  const SideOptics& seen = c.side(h.side);
-  const SideOptics& other = c.side(opposite(h.side));
-  for (std::size_t b = 0; b < m_nb; ++b) {
-    const double chi = sun_on_seen_side ? seen.reflectance[b] : other.transmittance[b];
-    single[b] = lit ? m_sun_over_eh[b] * std::abs(cn) * chi : 0.0;
-    multiple[b] = (m_sol.exitance[idx + b] - m_sol.first_exitance[idx + b]) * m_inv_eh[b];
-  }
-  // A side whose rays come back to it (a porous facet) emits its light again, r = f / (1 - f) times what
-  // it first scatters. The gather would need the share returned at the point, which a ray or two cannot
-  // tell, so the solution's patch mean is used there; but the single scattering emitted again is the
-  // point's own, not the patch's mean (it is where the light was scattered).
+  out.sunlit = direct(h, single);
   const std::size_t s_seen = m_sol.side(h.patch, h.side);
   const bool re_emits = m_sol.re_emits(s_seen) || m_sol.re_emits(s_seen ^ 1u);
-  if (re_emits) {
-    const double r = m_sol.re_emission[s_seen] - 1;
-    for (std::size_t b = 0; b < m_nb; ++b)
-      multiple[b] = std::max(0.0, multiple[b] + r * (single[b] - m_sol.first_exitance[idx + b] * m_inv_eh[b]));
-  }
   if (m_gather > 0 && rng && !re_emits) {
-    // B - B1 at the point: rho_s H_d(s) + tau H_d(-s), H_d the diffuse (sky and scattered) irradiance.
-    const Vec3 n_seen = h.side == Side::front ? sp.normal : -sp.normal;
-    thread_local std::vector<double> hd;
-    hd.assign(m_nb, 0.0);
-    gather(sp, n_seen, *rng, hd);
-    for (std::size_t b = 0; b < m_nb; ++b) multiple[b] = seen.reflectance[b] * hd[b];
-    bool transmits = false;
-    for (std::size_t b = 0; b < m_nb; ++b) transmits = transmits || other.transmittance[b] > 0;
-    if (transmits) {
-      hd.assign(m_nb, 0.0);
-      gather(sp, -n_seen, *rng, hd);
-      for (std::size_t b = 0; b < m_nb; ++b) multiple[b] += other.transmittance[b] * hd[b];
-    }
+    gathered(h, c, *rng, multiple, reps);
+    return out;
   }
+  seen_mean(m_sol, h, single, re_emits, multiple);
+  for (std::size_t r = 0; r < m_reps.size(); ++r) seen_mean(m_reps[r], h, single, re_emits, reps.subspan(r * m_nb, m_nb));
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include <sylva/core/error.hpp>
 #include <sylva/sensors/image.hpp>
@@ -102,4 +103,69 @@ TEST(RadianceImage, EveryPixelOfAFlatSoilHasItsRadiance) {
   ASSERT_EQ(img.value.size(), 12u * 8u);
   for (int r = 0; r < img.height; ++r)
     for (int c = 0; c < img.width; ++c) EXPECT_NEAR(img.at(r, c, 0), soil_rho + 0.25, 1e-6) << r << " " << c;
+}
+
+namespace {
+
+// The flat soil under a horizontal leaf (rho 0.5, tau 0.4) that covers the tile at 1 m: every ray up from
+// the soil meets the leaf's lower side, and the sun lights its upper side.
+RadiativeScene soil_under_a_leaf() {
+  Scene s(Tile::centred(2, 2));
+  add_ground(s, s.add_component("soil"), 0.5);
+  s.add_quad({-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}, s.add_component("leaf"));
+  OpticalTable t(BandSet({{"nir", 867, {}}}));
+  t.add(ComponentOptics::ground("soil", {soil_rho}));
+  t.add(ComponentOptics::two_sided("leaf", {0.5}, {0.4}));
+  return RadiativeScene(std::move(s), std::move(t), light(30, 0));
+}
+
+Ray down_from(double x, double y, double z) {
+  Ray r;
+  r.origin = {x, y, z};
+  r.direction = {0, 0, -1};
+  return r;
+}
+
+}  // namespace
+
+TEST(RadianceField, AGatherTakesTheSunScatteredOnceWhereItsRaysMeetALitSurface) {
+  // A solution whose exitances are all zero: what the gather finds is the light the sun scatters once at
+  // the points its rays meet (shadow rays decide), not the patches' mean B1. At the shaded soil that is
+  // the leaf's transmission of the sun, tau E_sun cos = 0.4 E_h, times the soil's reflectance.
+  const RadiativeScene world = soil_under_a_leaf();
+  const RadiativeSolution dark = uniform_solution(world, 0, 0);
+  const RadianceField field(world, dark, 16);
+  Rng rng(3);
+  std::array<double, 1> single{}, multiple{};
+  const RadianceSample s = field.evaluate(down_from(0.2, -0.3, 0.5), single, multiple, &rng);
+  EXPECT_EQ(s.kind, RadianceSample::Kind::soil);
+  EXPECT_FALSE(s.sunlit);
+  EXPECT_EQ(single[0], 0.0);
+  EXPECT_NEAR(multiple[0], soil_rho * 0.4, 1e-12);
+}
+
+TEST(RadianceField, ReplicatesAreFollowedAlongTheSameRays) {
+  // Two replicates: one whose sides leave 0.1 of E_h more than they first scatter, one with nothing more.
+  // Along the same view and gather rays each gives the soil rho (tau + its own B - B1 of the leaf).
+  const RadiativeScene world = soil_under_a_leaf();
+  const RadiativeSolution mean = uniform_solution(world, 0.05, 0);
+  const std::vector<RadiativeSolution> reps = {uniform_solution(world, 0.2, 0.1), uniform_solution(world, 0.3, 0.3)};
+  const RadianceField field(world, mean, 16, reps);
+  EXPECT_EQ(field.replicates(), 2u);
+  Rng rng(3);
+  std::array<double, 1> single{}, multiple{};
+  std::array<double, 2> per_replicate{};
+  field.evaluate(down_from(0.2, -0.3, 0.5), single, multiple, &rng, per_replicate);
+  EXPECT_NEAR(multiple[0], soil_rho * (0.4 + 0.05), 1e-12);
+  EXPECT_NEAR(per_replicate[0], soil_rho * (0.4 + 0.1), 1e-12);
+  EXPECT_NEAR(per_replicate[1], soil_rho * 0.4, 1e-12);
+  // Without the patch-mean path's gather the seen side's own B - B1 is taken, per replicate as well.
+  const RadianceField mean_only(world, mean, 0, reps);
+  mean_only.evaluate(down_from(0.2, -0.3, 0.5), single, multiple, nullptr, per_replicate);
+  EXPECT_NEAR(multiple[0], 0.05, 1e-12);
+  EXPECT_NEAR(per_replicate[0], 0.1, 1e-12);
+  EXPECT_NEAR(per_replicate[1], 0.0, 1e-12);
+  // A caller that does not make room for the replicates is a defect, not a silent zero.
+  EXPECT_NE(error_of([&] { field.evaluate(down_from(0, 0, 0.5), single, multiple, &rng); }).find("0 replicate values for 2"),
+            std::string::npos);
 }

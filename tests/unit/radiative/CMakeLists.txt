@@ -1,0 +1,1 @@
+sylva_test(radiative_test replicates_test.cpp)

@@ -49,8 +49,7 @@ std::vector<BrfView> whole_run(const Experiment& x, int r) {
   Experiment y = x;
   y.radiosity.form_factors.seed = replicate_seed(x.radiosity.form_factors.seed + 99, r);
   y.sensor.seed = replicate_seed(x.sensor.seed + 99, r);
-  RadiositySolver solver(y.radiosity);
-  return solve_and_sense(solver, y, y.world).brf;
+  return solve_and_sense(*make_solvers(y).front(), y, y.world).brf;
 }
 
 // streams == 0: whole runs.

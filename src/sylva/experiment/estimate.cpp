@@ -22,12 +22,14 @@ RunEstimate estimate_run(const Experiment& x) {
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
                   s.outlines().size() * sizeof(std::uint32_t) + primitives * bvh_bytes_per_primitive;
   if (x.solver != SolverKind::photon) {
-    // One replicate's hit lists are alive at a time, each with its share of the rays per side.
+    // Every replicate keeps its hit lists (for the next solve of the same geometry), each with its share
+    // of the rays per side: about one solution's with all the rays.
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
     const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
     // Every ray's target while casting, then the inverted lists of at most as many entries.
-    e.form_factor_bytes = sides * k * 2 * sizeof(std::uint32_t) + sides * (sizeof(std::uint64_t) + 3 * sizeof(std::uint16_t));
+    e.form_factor_bytes =
+        replicates * (sides * k * 2 * sizeof(std::uint32_t) + sides * (sizeof(std::uint64_t) + 3 * sizeof(std::uint16_t)));
     // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles;
     // with replicates, four more for each replicate's solution, kept for the BRF, and for their mean.
     e.solution_bytes = (replicates > 1 ? 8 + 4 * (replicates + 1) : 8) * sides * bands * sizeof(double);
@@ -58,7 +60,7 @@ std::string RunEstimate::summary(const ElementMap& elements) const {
 
 void check_run_memory(const Experiment& x) {
   const RunEstimate e = estimate_run(x);
-  const std::string replicates = x.replicates > 1 ? fmt::format(", one of {} replicates at a time", x.replicates) : "";
+  const std::string replicates = x.replicates > 1 ? fmt::format(" in each of {} replicates", x.replicates) : "";
   check_memory(e.total_bytes(), fmt::format("the run ({}; form factors {} for {} patch sides x {} rays{})",
                                             e.summary(x.world.elements()), format_bytes(e.form_factor_bytes),
                                             2 * x.world.geometry().patch_count(),

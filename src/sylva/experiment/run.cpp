@@ -14,6 +14,7 @@
 #include <sylva/photon/compare.hpp>
 #include <sylva/radiative/patch_results.hpp>
 #include <sylva/radiative/replicates.hpp>
+#include <sylva/radiosity/replicates.hpp>
 #include <sylva/radiative/sun_check.hpp>
 #include <sylva/sensors/image.hpp>
 #include <sylva/version_info.hpp>
@@ -244,7 +245,15 @@ const SolverRun* RunResult::photon() const {
 
 std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& x) {
   std::vector<std::unique_ptr<Solver>> out;
-  if (x.solver != SolverKind::photon) out.push_back(std::make_unique<RadiositySolver>(x.radiosity));
+  if (x.solver != SolverKind::photon) {
+    if (x.replicates < 2) {
+      out.push_back(std::make_unique<RadiositySolver>(x.radiosity));
+    } else {
+      std::vector<RadiosityOptions> replicates;
+      for (int r = 0; r < x.replicates; ++r) replicates.push_back(x.radiosity_replicate(r));
+      out.push_back(std::make_unique<ReplicatedRadiositySolver>(replicates));
+    }
+  }
   if (x.solver != SolverKind::radiosity) out.push_back(std::make_unique<PhotonTracer>(x.photon));
   return out;
 }
@@ -270,21 +279,14 @@ SolverRun sense(Solver& solver, const std::vector<ViewDirection>& views, const B
 }  // namespace
 
 SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
-  if (x.replicates < 2 || !dynamic_cast<RadiositySolver*>(&solver)) return sense(solver, x.views, x.sensor, scene);
-  // R solutions, each with its share of the rays and streams of its own, solved one at a time (one set
-  // of hit lists alive); then one BRF over their mean with the whole sensor budget, which also follows
-  // each replicate along the same rays for the solution's noise.
-  SolutionAverage mean;
-  std::vector<RadiativeSolution> replicates;
-  for (int r = 0; r < x.replicates; ++r) {
-    RadiositySolver replicate(x.radiosity_replicate(r));
-    replicates.push_back(replicate.solve(scene, x.views));
-    mean.add(replicates.back());
-  }
+  auto* replicated = dynamic_cast<ReplicatedRadiositySolver*>(&solver);
+  if (!replicated) return sense(solver, x.views, x.sensor, scene);
+  // One BRF over the replicates' mean with the whole sensor budget, which also follows each replicate
+  // along the same rays for the solution's noise.
   SolverRun out;
-  out.solution = mean.mean();
+  out.solution = replicated->solve(scene, x.views);
   const auto t0 = Clock::now();
-  out.brf = compute_brf(scene, out.solution, x.views, x.sensor, replicates);
+  out.brf = compute_brf(scene, out.solution, x.views, x.sensor, replicated->replicates());
   add_solution_noise(out.brf);
   out.seconds_brf = since(t0);
   return out;

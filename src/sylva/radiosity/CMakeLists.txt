@@ -3,6 +3,7 @@ add_library(sylva_radiosity
   sunlit.cpp
   setup.cpp
   solver.cpp
+  replicates.cpp
   dense.cpp
 )
 target_link_libraries(sylva_radiosity PUBLIC sylva::radiative PRIVATE sylva_warnings)

@@ -1,1 +1,1 @@
-sylva_test(radiosity_test dense_test.cpp)
+sylva_test(radiosity_test dense_test.cpp replicated_test.cpp)

@@ -1,0 +1,26 @@
+#include <sylva/radiosity/replicates.hpp>
+
+#include <fmt/format.h>
+
+#include <sylva/core/error.hpp>
+#include <sylva/radiative/replicates.hpp>
+
+namespace sylva {
+
+ReplicatedRadiositySolver::ReplicatedRadiositySolver(const std::vector<RadiosityOptions>& replicates) {
+  if (replicates.size() < 2)
+    throw InputError(fmt::format("radiosity replicates {} is fewer than 2", replicates.size()));
+  for (const RadiosityOptions& o : replicates) m_solvers.push_back(std::make_unique<RadiositySolver>(o));
+}
+
+RadiativeSolution ReplicatedRadiositySolver::solve(const RadiativeScene& scene, std::span<const ViewDirection> views) {
+  m_last.clear();
+  SolutionAverage mean;
+  for (const auto& solver : m_solvers) {
+    m_last.push_back(solver->solve(scene, views));
+    mean.add(m_last.back());
+  }
+  return mean.mean();
+}
+
+}  // namespace sylva

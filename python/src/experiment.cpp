@@ -226,7 +226,7 @@ void bind_experiment(py::module_& m) {
           "vaa_deg", [](const Experiment& x) { return views_vaa(x.views); },
           "The sensor's azimuth of each view, degrees in [0, 360), clockwise from north.")
       .def_property_readonly(
-          "view_layout", [](const Experiment& x) { return x.view_layout == ViewLayout::plane ? "plane" : "hemisphere"; },
+          "view_layout", [](const Experiment& x) { return view_layout_name(x.view_layout); },
           "'plane' or 'hemisphere'")
       .def_property_readonly(
           "scene", [](const Experiment& x) { return std::make_shared<Scene>(x.world.geometry()); },

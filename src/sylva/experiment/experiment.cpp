@@ -91,6 +91,77 @@ ComponentOptics read_material(YamlMap m, const std::string& name, const BandSet&
   return c;
 }
 
+// One entry of sensor.plane: principal, cross, or an azimuth in degrees; `what` names it in errors.
+double read_plane(YamlMap& s, const std::string& p, const std::string& what, const Illumination& light) {
+  if (p == "principal") return light.sun_azimuth_deg;
+  if (p == "cross") return std::fmod(light.sun_azimuth_deg + 90, 360);
+  double plane = 0;
+  try {
+    std::size_t used = 0;
+    plane = std::stod(p, &used);
+    if (used != p.size()) throw std::invalid_argument(p);
+  } catch (const std::exception&) {
+    s.fail("plane", fmt::format("{}'{}' is not principal, cross, or an azimuth in degrees", what, p));
+  }
+  if (plane < 0 || plane >= 360) s.fail("plane", fmt::format("{}azimuth {} is outside [0, 360)", what, plane));
+  return plane;
+}
+
+// sensor.plane: one plane or a list of them (default: the principal plane).
+std::vector<double> read_planes(YamlMap& s, const Illumination& light) {
+  if (!s.has("plane")) return {light.sun_azimuth_deg};
+  const YAML::Node n = s.node()["plane"];
+  if (!n.IsSequence()) return {read_plane(s, s.get<std::string>("plane"), "", light)};
+  s.mark_read("plane");
+  if (n.size() == 0) s.fail("plane", "an empty list of planes");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string what = fmt::format("[{}]: ", i);
+    if (!n[i].IsScalar()) s.fail("plane", what + "expected principal, cross or an azimuth");
+    const double p = read_plane(s, n[i].as<std::string>(), what, light);
+    for (double q : out)
+      if (std::abs(q - p) < 1e-9) s.fail("plane", fmt::format("{}the plane of azimuth {:g} is listed twice", what, p));
+    out.push_back(p);
+  }
+  return out;
+}
+
+// sensor.zenith: a range {from, to, step}, a list of signed view zeniths, or one (degrees).
+std::vector<double> read_zeniths(YamlMap& s) {
+  double from = -65, to = 65, step = 5;
+  if (s.has("zenith")) {
+    const YAML::Node n = s.node()["zenith"];
+    if (n.IsSequence()) {
+      const std::vector<double> z = s.get_numbers("zenith", 0);
+      if (z.empty()) s.fail("zenith", "an empty list of view zeniths");
+      for (double v : z)
+        if (!(std::abs(v) < 90)) s.fail("zenith", fmt::format("view zenith {} degrees reaches the horizon (|vza| must be below 90)", v));
+      return z;
+    }
+    if (n.IsScalar()) return {s.get_number("zenith", -89.9, 89.9)};
+    YamlMap z = s.map("zenith");
+    from = z.get_number_or("from", from, -89.9, 89.9);
+    to = z.get_number_or("to", to, -89.9, 89.9);
+    step = z.get_number_or("step", step, 1e-3, 180);
+  }
+  std::vector<double> out;
+  try {
+    for (const ViewDirection& v : plane_sweep(0, from, to, step)) out.push_back(v.vza_deg);
+  } catch (const InputError& e) {
+    throw InputError(s.where("zenith"), std::string("sensor.zenith: ") + e.what());
+  }
+  return out;
+}
+
+// sensor.views: an explicit list of {zenith, azimuth} (degrees: zenith in [0, 90), the sensor's azimuth).
+std::vector<ViewDirection> read_view_list(YamlMap& s) {
+  std::vector<ViewDirection> out;
+  for (YamlMap& v : s.maps("views")) out.push_back({v.get_number("zenith", 0, 89.9), v.get_number("azimuth", 0, 360)});
+  if (out.empty()) s.fail("views", "an empty list of views");
+  for (ViewDirection& v : out) v.vaa_deg = std::fmod(v.vaa_deg, 360.0);
+  return out;
+}
+
 ViewSet read_views(YamlMap& s, const Illumination& light) {
   ViewSet out;
   if (s.has("hemisphere")) {
@@ -102,34 +173,19 @@ ViewSet read_views(YamlMap& s, const Illumination& light) {
     out.views = hemisphere_grid(zmax, out.zenith_step, out.azimuth_step);
     return out;
   }
-  double plane = light.sun_azimuth_deg;
-  if (s.has("plane")) {
-    const std::string p = s.get<std::string>("plane");
-    if (p == "principal") plane = light.sun_azimuth_deg;
-    else if (p == "cross") plane = std::fmod(light.sun_azimuth_deg + 90, 360);
-    else {
-      try {
-        std::size_t used = 0;
-        plane = std::stod(p, &used);
-        if (used != p.size()) throw std::invalid_argument(p);
-      } catch (const std::exception&) {
-        s.fail("plane", fmt::format("'{}' is not principal, cross, or an azimuth in degrees", p));
-      }
-      if (plane < 0 || plane >= 360) s.fail("plane", fmt::format("azimuth {} is outside [0, 360)", plane));
-    }
+  if (s.has("views")) {
+    for (const char* k : {"plane", "zenith"})
+      if (s.has(k)) s.fail(k, "sensor.views lists its views itself: leave out sensor.plane and sensor.zenith");
+    out.layout = ViewLayout::list;
+    out.views = read_view_list(s);
+    return out;
   }
-  double from = -65, to = 65, step = 5;
-  if (s.has("zenith")) {
-    YamlMap z = s.map("zenith");
-    from = z.get_number_or("from", from, -89.9, 89.9);
-    to = z.get_number_or("to", to, -89.9, 89.9);
-    step = z.get_number_or("step", step, 1e-3, 180);
-  }
+  const std::vector<double> planes = read_planes(s, light);
+  const std::vector<double> zeniths = read_zeniths(s);
   out.layout = ViewLayout::plane;
-  try {
-    out.views = plane_sweep(plane, from, to, step);
-  } catch (const InputError& e) {
-    throw InputError(s.where("zenith"), std::string("sensor.zenith: ") + e.what());
+  for (double p : planes) {
+    const std::vector<ViewDirection> v = plane_views(p, zeniths);
+    out.views.insert(out.views.end(), v.begin(), v.end());
   }
   return out;
 }
@@ -314,5 +370,9 @@ RadiosityOptions Experiment::radiosity_replicate(int r) const {
   return o;
 }
 
+
+const char* view_layout_name(ViewLayout l) {
+  return l == ViewLayout::plane ? "plane" : l == ViewLayout::hemisphere ? "hemisphere" : "list";
+}
 
 }  // namespace sylva

@@ -25,7 +25,9 @@ struct ImageSpec {
 };
 
 // How a run's views are laid out, which decides how brf.png is drawn.
-enum class ViewLayout { plane, hemisphere };
+// How the views were given: zeniths in one or more planes, a hemispherical grid, or an explicit list.
+enum class ViewLayout { plane, hemisphere, list };
+const char* view_layout_name(ViewLayout layout);  // "plane", "hemisphere", "list"
 
 // Which solver a run uses: the radiosity model, photon tracing (docs/photon.md), or both side by side.
 enum class SolverKind { radiosity, photon, both };

@@ -1,5 +1,6 @@
 #include <sylva/experiment/run.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -55,22 +56,56 @@ std::string fractions_csv(const std::vector<BrfView>& brf) {
 std::string band_label(const Band& b) { return fmt::format("{} {:g} nm", b.name, b.centre_nm); }
 
 // The two solvers' BRFs as a relative difference per band, with +-1 combined standard error.
+// The azimuths of the planes the views lie in, in the order they first appear.
+std::vector<double> planes_of(const std::vector<ViewDirection>& views) {
+  std::vector<double> out;
+  for (const ViewDirection& v : views) {
+    const double p = plane_of(v);
+    if (std::find_if(out.begin(), out.end(), [&](double q) { return std::abs(q - p) < 1e-9; }) == out.end()) out.push_back(p);
+  }
+  return out;
+}
+
+// A series' label: the band's, and with several planes the band's name and the plane's azimuth.
+std::string series_label(const Experiment& x, std::size_t band, const std::vector<double>& planes, double plane) {
+  return planes.size() < 2 ? band_label(x.bands[band]) : fmt::format("{}, az {:g}", x.bands[band].name, plane);
+}
+
+bool in_plane(const ViewDirection& v, double plane) { return std::abs(plane_of(v) - plane) < 1e-9; }
+
+// The series' points in order of view zenith (a list of zeniths may be given in any order).
+void sort_by_x(PlotSeries& s) {
+  std::vector<std::size_t> order(s.x.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
+  PlotSeries sorted{s.label, {}, {}, {}};
+  for (std::size_t i : order) {
+    sorted.x.push_back(s.x[i]);
+    sorted.y.push_back(s.y[i]);
+    if (!s.error.empty()) sorted.error.push_back(s.error[i]);
+  }
+  s = std::move(sorted);
+}
+
 void write_compare_plot(const Experiment& x, const std::vector<SolverComparison>& rows, const std::filesystem::path& png) {
   PlotSpec p;
   p.title = fmt::format("{}: radiosity against photon tracing, sun zenith {:g}", x.name, x.world.light().sun_zenith_deg);
   p.x_label = "view zenith (degrees; > 0 on the sun's side)";
   p.y_label = "(radiosity - photon) / photon, %";
-  for (std::size_t b = 0; b < x.bands.size(); ++b) {
-    PlotSeries s;
-    s.label = band_label(x.bands[b]);
-    for (const SolverComparison& c : rows) {
-      if (c.band != b || !(c.brf_photon > 0)) continue;
-      s.x.push_back(c.view.vza_deg);
-      s.y.push_back(100 * c.difference / c.brf_photon);
-      s.error.push_back(100 * c.combined_stderr / c.brf_photon);
+  const std::vector<double> planes = planes_of(x.views);
+  for (double plane : planes)
+    for (std::size_t b = 0; b < x.bands.size(); ++b) {
+      PlotSeries s;
+      s.label = series_label(x, b, planes, plane);
+      for (const SolverComparison& c : rows) {
+        if (c.band != b || !(c.brf_photon > 0) || !in_plane(c.view, plane)) continue;
+        s.x.push_back(c.view.vza_deg);
+        s.y.push_back(100 * c.difference / c.brf_photon);
+        s.error.push_back(100 * c.combined_stderr / c.brf_photon);
+      }
+      sort_by_x(s);
+      p.series.push_back(std::move(s));
     }
-    p.series.push_back(std::move(s));
-  }
   p.marker_x = x.world.light().sun_zenith_deg;
   p.marker_label = "sun";
   write_plot(p, png);
@@ -84,16 +119,20 @@ void write_brf_plot(const Experiment& x, const std::vector<BrfView>& brf, const 
   p.title = fmt::format("{}: BRF, sun zenith {:g}, azimuth {:g}", x.name, light.sun_zenith_deg, light.sun_azimuth_deg);
   p.x_label = "view zenith (degrees; > 0 on the sun's side)";
   p.y_label = brf_kind(x);
-  for (std::size_t b = 0; b < x.bands.size(); ++b) {
-    PlotSeries s;
-    s.label = band_label(x.bands[b]);
-    for (const BrfView& v : brf) {
-      s.x.push_back(v.view.vza_deg);
-      s.y.push_back(v.bands[b].brf);
-      s.error.push_back(v.bands[b].standard_error);
+  const std::vector<double> planes = planes_of(x.views);
+  for (double plane : planes)
+    for (std::size_t b = 0; b < x.bands.size(); ++b) {
+      PlotSeries s;
+      s.label = series_label(x, b, planes, plane);
+      for (const BrfView& v : brf) {
+        if (!in_plane(v.view, plane)) continue;
+        s.x.push_back(v.view.vza_deg);
+        s.y.push_back(v.bands[b].brf);
+        s.error.push_back(v.bands[b].standard_error);
+      }
+      sort_by_x(s);
+      p.series.push_back(std::move(s));
     }
-    p.series.push_back(std::move(s));
-  }
   p.marker_x = light.sun_zenith_deg;
   p.marker_label = "sun";
   write_plot(p, out / "brf.png", out / "brf.svg");
@@ -143,6 +182,7 @@ class OutputWriter {
   }
 
   void plots(const std::vector<BrfView>& brf) {
+    if (m_x.view_layout == ViewLayout::list) return;  // no grid or plane to draw them on: brf.csv has them
     if (m_x.view_layout == ViewLayout::plane) {
       write_brf_plot(m_x, brf, m_out);
       wrote("brf.png");
@@ -194,7 +234,6 @@ const char* solver_kind_name(SolverKind k) {
   return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
 }
 
-const char* view_layout_name(ViewLayout l) { return l == ViewLayout::plane ? "plane" : "hemisphere"; }
 
 nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   const Scene& scene = x.world.geometry();
@@ -345,7 +384,7 @@ std::vector<std::string> planned_outputs(const Experiment& x) {
     if (x.view_layout == ViewLayout::plane) f.push_back("compare.png");
   }
   if (x.view_layout == ViewLayout::plane) f.insert(f.end(), {"brf.png", "brf.svg"});
-  else
+  else if (x.view_layout == ViewLayout::hemisphere)
     for (const Band& b : x.bands) f.push_back(fmt::format("brf_polar_{}.png", b.name));
   for (std::size_t i = 0; i < x.images.size(); ++i) f.push_back(fmt::format("image_{}_{}.png", i, x.images[i].band));
   f.push_back("run.json");

@@ -25,15 +25,24 @@ std::vector<ViewDirection> plane_sweep(double plane, double from, double to, dou
   if (!(to >= from)) throw InputError(fmt::format("view zenith range [{}, {}] degrees is empty", from, to));
   if (std::abs(from) >= 90 || std::abs(to) >= 90)
     throw InputError(fmt::format("view zenith range [{}, {}] degrees reaches the horizon (|vza| must be below 90)", from, to));
-  std::vector<ViewDirection> out;
   const int n = int(std::floor((to - from) / step + 1e-9));
   if (n > 100000) throw InputError(fmt::format("view zenith step {} gives more than 10^5 views", step));
-  for (int i = 0; i <= n; ++i) {
-    const double vza = from + i * step;
+  std::vector<double> zeniths;
+  for (int i = 0; i <= n; ++i) zeniths.push_back(from + i * step);
+  return plane_views(plane, zeniths);
+}
+
+std::vector<ViewDirection> plane_views(double plane, const std::vector<double>& zeniths) {
+  std::vector<ViewDirection> out;
+  for (double vza : zeniths) {
+    if (!(std::abs(vza) < 90))
+      throw InputError(fmt::format("view zenith {} degrees reaches the horizon (|vza| must be below 90)", vza));
     out.push_back({vza, wrap360(vza < 0 ? plane + 180 : plane)});
   }
   return out;
 }
+
+double plane_of(const ViewDirection& v) { return v.vza_deg < 0 ? wrap360(v.vaa_deg - 180) : wrap360(v.vaa_deg); }
 
 std::vector<ViewDirection> hemisphere_grid(double max_zenith, double zstep, double astep) {
   if (!(zstep > 0) || !(astep > 0)) throw InputError("hemisphere grid steps must be positive");

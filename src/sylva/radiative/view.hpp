@@ -21,6 +21,12 @@ struct ViewDirection {
 // Throws InputError on |vza| >= 90, a non-positive step or an empty range.
 std::vector<ViewDirection> plane_sweep(double plane_azimuth_deg, double from, double to, double step);
 
+// Views in a plane of azimuth `plane_azimuth_deg` at the given signed zeniths. Throws InputError on |vza| >= 90.
+std::vector<ViewDirection> plane_views(double plane_azimuth_deg, const std::vector<double>& zeniths);
+
+// The azimuth of the plane a view lies in: its own for vza >= 0, the opposite one for vza < 0, in [0, 360).
+double plane_of(const ViewDirection& view);
+
 // A hemispherical grid: zeniths 0..max by zenith_step, azimuths 0..360 by azimuth_step (vza >= 0).
 std::vector<ViewDirection> hemisphere_grid(double max_zenith_deg, double zenith_step, double azimuth_step);
 

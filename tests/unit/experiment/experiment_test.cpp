@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -72,7 +73,7 @@ TEST(Experiment, EveryUnknownKeyIsReportedAtOnce) {
             "radiosity, solver, photon, sensor, images, scene, materials)\n"
             "x.yaml:13:7: unknown key 'sun.zenit' in sun (did you mean 'zenith'? known keys: zenith, azimuth, irradiance)\n"
             "x.yaml:15:60: unknown key 'sensor.ray' in sensor (did you mean 'rays'? known keys: type, fov, distance, rays, "
-            "batches, final_gather, hemisphere, plane, zenith)");
+            "batches, final_gather, hemisphere, views, plane, zenith)");
   // The settings are checked before the scene is built, the scene's own keys after.
   EXPECT_EQ(error_of(replace_once(base, "ground: {facet: 0.25}", "ground: {facet: 0.25, fcet: 1}")),
             "x.yaml:11:25: unknown key 'scene.ground.fcet' in scene.ground (did you mean 'facet'? known keys: facet, z, "
@@ -137,4 +138,62 @@ TEST(Sweep, RunsEveryCombinationAndReusesTheScene) {
     EXPECT_NE(std::string(e.what()).find(":16:15: sweep.sun.zenith: range from 50 to 10 by 5 is empty"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+namespace {
+
+std::string with_sensor(const std::string& sensor) {
+  std::string text = base;
+  const std::size_t a = text.find("sensor:");
+  const std::size_t b = text.find('\n', a);
+  return text.substr(0, a) + "sensor: " + sensor + text.substr(b);
+}
+
+}  // namespace
+
+TEST(Experiment, ViewZenithsAsAListOrOneAndSeveralPlanes) {
+  // The sun's azimuth is 180: the principal plane at 180, the cross plane at 270.
+  const Experiment x = parse_experiment(with_sensor("{plane: [principal, cross, 30], zenith: [0, 20, -40], rays: 256}"), "x.yaml");
+  ASSERT_EQ(x.views.size(), 9u);
+  EXPECT_EQ(x.view_layout, ViewLayout::plane);
+  const double expect[9][2] = {{0, 180}, {20, 180}, {-40, 0}, {0, 270}, {20, 270}, {-40, 90}, {0, 30}, {20, 30}, {-40, 210}};
+  for (std::size_t i = 0; i < 9; ++i) {
+    EXPECT_EQ(x.views[i].vza_deg, expect[i][0]) << i;
+    EXPECT_EQ(x.views[i].vaa_deg, expect[i][1]) << i;
+    const double planes[3] = {180, 270, 30};
+    EXPECT_NEAR(plane_of(x.views[i]), planes[i / 3], 1e-12) << i;
+  }
+  const Experiment one = parse_experiment(with_sensor("{zenith: 35, rays: 256}"), "x.yaml");
+  ASSERT_EQ(one.views.size(), 1u);
+  EXPECT_EQ(one.views[0].vza_deg, 35);
+}
+
+TEST(Experiment, AnExplicitListOfViews) {
+  const Experiment x = parse_experiment(with_sensor("{views: [{zenith: 10, azimuth: 45}, {zenith: 0, azimuth: 0}], rays: 256}"), "x.yaml");
+  ASSERT_EQ(x.views.size(), 2u);
+  EXPECT_EQ(x.view_layout, ViewLayout::list);
+  EXPECT_EQ(x.views[0].vza_deg, 10);
+  EXPECT_EQ(x.views[0].vaa_deg, 45);
+  // No plane or grid to plot them on: brf.csv holds them, and no plot is planned.
+  const std::vector<std::string> files = planned_outputs(x);
+  EXPECT_EQ(std::count(files.begin(), files.end(), "brf.png"), 0);
+  EXPECT_EQ(std::count(files.begin(), files.end(), "brf.csv"), 1);
+}
+
+TEST(Experiment, BadViewsNameTheirValue) {
+  EXPECT_EQ(error_of(with_sensor("{zenith: [0, 95], rays: 256}")),
+            "x.yaml:14:18: sensor.zenith: view zenith 95 degrees reaches the horizon (|vza| must be below 90)");
+  EXPECT_EQ(error_of(with_sensor("{zenith: [], rays: 256}")), "x.yaml:14:18: sensor.zenith: an empty list of view zeniths");
+  EXPECT_EQ(error_of(with_sensor("{zenith: [0, x], rays: 256}")), "x.yaml:14:22: sensor.zenith[1]: expected a number, found 'x'");
+  EXPECT_EQ(error_of(with_sensor("{plane: [principal, diagonal], rays: 256}")),
+            "x.yaml:14:17: sensor.plane: [1]: 'diagonal' is not principal, cross, or an azimuth in degrees");
+  EXPECT_EQ(error_of(with_sensor("{plane: [180, principal], rays: 256}")),
+            "x.yaml:14:17: sensor.plane: [1]: the plane of azimuth 180 is listed twice");
+  EXPECT_EQ(error_of(with_sensor("{plane: [0, 400], rays: 256}")), "x.yaml:14:17: sensor.plane: [1]: azimuth 400 is outside [0, 360)");
+  EXPECT_EQ(error_of(with_sensor("{views: [{zenith: 10, azimuth: 45}], plane: cross, rays: 256}")),
+            "x.yaml:14:53: sensor.plane: sensor.views lists its views itself: leave out sensor.plane and sensor.zenith");
+  EXPECT_EQ(error_of(with_sensor("{views: [{zenith: 10}], rays: 256}")), "x.yaml:14:18: sensor.views[0].azimuth is missing");
+  EXPECT_EQ(error_of(with_sensor("{views: [{zenith: 95, azimuth: 0}], rays: 256}")),
+            "x.yaml:14:27: sensor.views[0].zenith: 95 is outside [0, 89.9]");
+  EXPECT_EQ(error_of(with_sensor("{views: [], rays: 256}")), "x.yaml:14:17: sensor.views: an empty list of views");
 }

@@ -31,8 +31,8 @@ RunEstimate estimate_run(const Experiment& x) {
     e.form_factor_bytes =
         replicates * (sides * k * 2 * sizeof(std::uint32_t) + sides * (sizeof(std::uint64_t) + 3 * sizeof(std::uint16_t)));
     // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles;
-    // with replicates, four more for each replicate's solution, kept for the BRF, and for their mean.
-    e.solution_bytes = (replicates > 1 ? 8 + 4 * (replicates + 1) : 8) * sides * bands * sizeof(double);
+    // with replicates, four more for their mean and two for each replicate's exitances, kept for the BRF.
+    e.solution_bytes = (replicates > 1 ? 12 + 2 * replicates : 8) * sides * bands * sizeof(double);
     e.form_factor_rays = sides * k * replicates;
     e.sun_rays = patches * std::uint64_t(one.sun_samples) * replicates;
     e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray

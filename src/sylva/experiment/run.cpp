@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -87,25 +88,43 @@ void sort_by_x(PlotSeries& s) {
   s = std::move(sorted);
 }
 
-void write_compare_plot(const Experiment& x, const std::vector<SolverComparison>& rows, const std::filesystem::path& png) {
-  PlotSpec p;
-  p.title = fmt::format("{}: radiosity against photon tracing, sun zenith {:g}", x.name, x.world.light().sun_zenith_deg);
-  p.x_label = "view zenith (degrees; > 0 on the sun's side)";
-  p.y_label = "(radiosity - photon) / photon, %";
+// One series per plane and band, its points in order of view zenith: point(row, band) gives a row's
+// (value, error) in the band, or nothing when the row is not the band's.
+template <typename Row, typename Point>
+std::vector<PlotSeries> series_per_plane(const Experiment& x, const std::vector<Row>& rows, Point&& point) {
+  std::vector<PlotSeries> out;
   const std::vector<double> planes = planes_of(x.views);
   for (double plane : planes)
     for (std::size_t b = 0; b < x.bands.size(); ++b) {
       PlotSeries s;
       s.label = series_label(x, b, planes, plane);
-      for (const SolverComparison& c : rows) {
-        if (c.band != b || !(c.brf_photon > 0) || !in_plane(c.view, plane)) continue;
-        s.x.push_back(c.view.vza_deg);
-        s.y.push_back(100 * c.difference / c.brf_photon);
-        s.error.push_back(100 * c.combined_stderr / c.brf_photon);
+      for (const Row& r : rows) {
+        const std::optional<std::pair<double, double>> y = point(r, b);
+        if (!y || !in_plane(r.view, plane)) continue;
+        s.x.push_back(r.view.vza_deg);
+        s.y.push_back(y->first);
+        s.error.push_back(y->second);
       }
       sort_by_x(s);
-      p.series.push_back(std::move(s));
+      out.push_back(std::move(s));
     }
+  return out;
+}
+
+std::string zenith_axis(const Experiment& x) {
+  return planes_of(x.views).size() > 1 ? "view zenith (degrees; > 0 toward the plane's azimuth)"
+                                       : "view zenith (degrees; > 0 on the sun's side)";
+}
+
+void write_compare_plot(const Experiment& x, const std::vector<SolverComparison>& rows, const std::filesystem::path& png) {
+  PlotSpec p;
+  p.title = fmt::format("{}: radiosity against photon tracing, sun zenith {:g}", x.name, x.world.light().sun_zenith_deg);
+  p.x_label = zenith_axis(x);
+  p.y_label = "(radiosity - photon) / photon, %";
+  p.series = series_per_plane(x, rows, [](const SolverComparison& c, std::size_t b) -> std::optional<std::pair<double, double>> {
+    if (c.band != b || !(c.brf_photon > 0)) return std::nullopt;
+    return std::pair{100 * c.difference / c.brf_photon, 100 * c.combined_stderr / c.brf_photon};
+  });
   p.marker_x = x.world.light().sun_zenith_deg;
   p.marker_label = "sun";
   write_plot(p, png);
@@ -117,22 +136,11 @@ void write_brf_plot(const Experiment& x, const std::vector<BrfView>& brf, const 
   const Illumination& light = x.world.light();
   PlotSpec p;
   p.title = fmt::format("{}: BRF, sun zenith {:g}, azimuth {:g}", x.name, light.sun_zenith_deg, light.sun_azimuth_deg);
-  p.x_label = "view zenith (degrees; > 0 on the sun's side)";
+  p.x_label = zenith_axis(x);
   p.y_label = brf_kind(x);
-  const std::vector<double> planes = planes_of(x.views);
-  for (double plane : planes)
-    for (std::size_t b = 0; b < x.bands.size(); ++b) {
-      PlotSeries s;
-      s.label = series_label(x, b, planes, plane);
-      for (const BrfView& v : brf) {
-        if (!in_plane(v.view, plane)) continue;
-        s.x.push_back(v.view.vza_deg);
-        s.y.push_back(v.bands[b].brf);
-        s.error.push_back(v.bands[b].standard_error);
-      }
-      sort_by_x(s);
-      p.series.push_back(std::move(s));
-    }
+  p.series = series_per_plane(x, brf, [](const BrfView& v, std::size_t b) -> std::optional<std::pair<double, double>> {
+    return std::pair{v.bands[b].brf, v.bands[b].standard_error};
+  });
   p.marker_x = light.sun_zenith_deg;
   p.marker_label = "sun";
   write_plot(p, out / "brf.png", out / "brf.svg");

@@ -17,8 +17,13 @@ RadiativeSolution ReplicatedRadiositySolver::solve(const RadiativeScene& scene, 
   m_last.clear();
   SolutionAverage mean;
   for (const auto& solver : m_solvers) {
-    m_last.push_back(solver->solve(scene, views));
-    mean.add(m_last.back());
+    RadiativeSolution r = solver->solve(scene, views);
+    mean.add(r);
+    // What the sensor reads of a replicate: its exitances (and the re-emission shares); the irradiances
+    // are in the mean only.
+    r.irradiance = {};
+    r.direct_irradiance = {};
+    m_last.push_back(std::move(r));
   }
   return mean.mean();
 }

@@ -20,7 +20,8 @@ class ReplicatedRadiositySolver final : public Solver {
   const char* name() const override { return "radiosity"; }
   // The mean of the replicates' solutions (radiative/replicates.hpp, SolutionAverage).
   RadiativeSolution solve(const RadiativeScene& scene, std::span<const ViewDirection> views = {}) override;
-  // The replicates' solutions of the last solve (empty before it).
+  // The replicates' solutions of the last solve (empty before it), without their irradiances (held by the
+  // mean): what the sensor reads of them, their exitances.
   std::span<const RadiativeSolution> replicates() const { return m_last; }
 
  private:

@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
     const std::filesystem::path out = argv[7];
     const Curves porous = read_csv(std::filesystem::path(argv[1]) / "brf.csv", "vza_deg", "brf");
     const Curves table2 = read_csv(std::filesystem::path(argv[2]) / "brf.csv", "vza_deg", "brf");
-    const Curves goms3 = read_csv(argv[3], "vza", "brf");
-    const Curves gomsm = read_csv(argv[4], "vza", "brf");
+    const Curves goms3 = read_csv(argv[3], "vza_deg", "brf");
+    const Curves gomsm = read_csv(argv[4], "vza_deg", "brf");
     std::printf("| band | run | RMSE vs GOMS (Table 3) | relative | RMSE vs GOMS (matched) | relative |\n|---|---|---|---|---|---|\n");
     for (const auto& [band, ref] : goms3) {
       sylva::PlotSpec p;

@@ -55,6 +55,6 @@ def test_run_goms_equals_the_command_line(cli, source_dir, tmp_path):
     assert len(rows) == len(t.brf)
     for i, row in enumerate(rows):
         assert row["band"] == t.band[i]
-        assert float(row["vza"]) == t.vza_deg[i] and float(row["vaa"]) == t.vaa_deg[i]
+        assert float(row["vza_deg"]) == t.vza_deg[i] and float(row["vaa_deg"]) == t.vaa_deg[i]
         for key in ("kc", "kt", "kg", "kz", "brf"):
             assert row[key] == f"{getattr(t, key)[i]:.6f}", key

@@ -307,7 +307,7 @@ TEST(Photon, RunWithBothSolversWritesTheComparison) {
                         "energy_photon.csv", "patches_photon.csv", "compare.csv", "compare.png", "run.json"})
     EXPECT_TRUE(fs::exists(out / "both" / f)) << f;
   const std::string compare = read_text(out / "both" / "compare.csv");
-  EXPECT_EQ(compare.substr(0, compare.find('\n')), "band,vza,brf_radiosity,brf_photon,difference,combined_stderr");
+  EXPECT_EQ(compare.substr(0, compare.find('\n')), "band,vza_deg,vaa_deg,brf_radiosity,brf_photon,difference,combined_stderr");
   EXPECT_EQ(std::count(compare.begin(), compare.end(), '\n'), 1 + 2 * 5);
   EXPECT_NE(compare.find("\nnir,-60,"), std::string::npos);
   EXPECT_NE(read_text(out / "both" / "energy_photon.csv").find("albedo_stderr"), std::string::npos);

@@ -136,7 +136,7 @@ std::vector<GomsRow> run_goms(const GomsSweep& sweep) {
 void write_goms_csv(std::span<const GomsRow> rows, const std::filesystem::path& file) {
   AtomicFile out(file);
   std::ostream& os = out.stream();
-  os << "band,vza,vaa,kc,kt,kg,kz,brf\n";
+  os << "band,vza_deg,vaa_deg,kc,kt,kg,kz,brf\n";
   for (const GomsRow& r : rows)
     os << fmt::format("{},{:.10g},{:.10g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", r.band, r.vza_deg, r.vaa_deg, r.k.kc,
                       r.k.kt, r.k.kg, r.k.kz, r.brf);

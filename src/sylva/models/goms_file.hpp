@@ -44,7 +44,7 @@ GomsSweep load_goms_string(const std::string& text, const std::string& name);
 // Every band at every view direction, band by band in file order, view zenith ascending.
 std::vector<GomsRow> run_goms(const GomsSweep& sweep);
 
-// Writes the table as CSV with the header `band,vza,vaa,kc,kt,kg,kz,brf` (angles in degrees), whole or
+// Writes the table as CSV with the header `band,vza_deg,vaa_deg,kc,kt,kg,kz,brf` (angles in degrees), whole or
 // not at all (AtomicFile). Throws IoError if it cannot be written.
 void write_goms_csv(std::span<const GomsRow> rows, const std::filesystem::path& file);
 

@@ -30,10 +30,10 @@ std::vector<SolverComparison> compare_solvers(const std::vector<BrfView>& rad, c
 }
 
 std::string comparison_csv(const BandSet& bands, const std::vector<SolverComparison>& rows) {
-  std::string s = "band,vza,brf_radiosity,brf_photon,difference,combined_stderr\n";
+  std::string s = "band,vza_deg,vaa_deg,brf_radiosity,brf_photon,difference,combined_stderr\n";
   for (const SolverComparison& c : rows)
-    fmt::format_to(std::back_inserter(s), "{},{:g},{:.6f},{:.6f},{:.6f},{:.6f}\n", bands[c.band].name, c.view.vza_deg,
-                   c.brf_radiosity, c.brf_photon, c.difference, c.combined_stderr);
+    fmt::format_to(std::back_inserter(s), "{},{:g},{:g},{:.6f},{:.6f},{:.6f},{:.6f}\n", bands[c.band].name, c.view.vza_deg,
+                   c.view.vaa_deg, c.brf_radiosity, c.brf_photon, c.difference, c.combined_stderr);
   return s;
 }
 

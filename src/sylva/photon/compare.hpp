@@ -24,7 +24,8 @@ struct SolverComparison {
 std::vector<SolverComparison> compare_solvers(const std::vector<BrfView>& radiosity,
                                               const std::vector<BrfView>& photon);
 
-// CSV with the columns band,vza,brf_radiosity,brf_photon,difference,combined_stderr (vza signed, degrees).
+// CSV with the columns band,vza_deg,vaa_deg,brf_radiosity,brf_photon,difference,combined_stderr (as brf.csv:
+// vza signed, degrees).
 std::string comparison_csv(const BandSet& bands, const std::vector<SolverComparison>& rows);
 
 }  // namespace sylva

@@ -519,8 +519,8 @@
       s.append(line_chart({title: '(radiosity \u2212 photon) / photon, \u00b11 combined standard error', x_label: VZA_LABEL,
         y_label: 'relative difference, %', zero: true, marker: sun ? {x: sun.zenith, label: 'sun'} : null,
         series: bands_of(cmp).map((b, i) => ({label: b, colour: band_colour(b, i),
-          points: cmp.filter((r) => r.band === b && r.brf_photon > 0).map((r) => ({x: r.vza, y: 100 * r.difference / r.brf_photon,
-            e: 100 * r.combined_stderr / r.brf_photon, tip: `${b}, view zenith ${num(r.vza)}\u00b0: radiosity ${num(r.brf_radiosity)}, ` +
+          points: cmp.filter((r) => r.band === b && r.brf_photon > 0).map((r) => ({x: r.vza_deg, y: 100 * r.difference / r.brf_photon,
+            e: 100 * r.combined_stderr / r.brf_photon, tip: `${b}, view zenith ${num(r.vza_deg)}\u00b0: radiosity ${num(r.brf_radiosity)}, ` +
               `photons ${num(r.brf_photon)}, difference ${num(r.difference)} \u00b1 ${num(r.combined_stderr)}`}))}))}));
     }
     if (!plane && cmp.length) {
@@ -528,7 +528,7 @@
         y_label: 'radiosity', diagonal: true,
         series: bands_of(cmp).map((b, i) => ({label: b, colour: band_colour(b, i), line: false,
           points: cmp.filter((r) => r.band === b).map((r) => ({x: r.brf_photon, y: r.brf_radiosity, e: 0,
-            tip: `${b}, view zenith ${num(r.vza)}\u00b0: radiosity ${num(r.brf_radiosity)}, photons ${num(r.brf_photon)} ` +
+            tip: `${b}, view zenith ${num(r.vza_deg)}\u00b0: radiosity ${num(r.brf_radiosity)}, photons ${num(r.brf_photon)} ` +
               `(\u00b1 ${num(r.combined_stderr)} combined)`}))}))}));
     }
     if (tables.compare) s.append(data_table(tables.compare));

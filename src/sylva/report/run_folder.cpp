@@ -48,7 +48,7 @@ void read_tables(const fs::path& dir, std::map<std::string, CsvTable>& tables) {
   for (const char* stem : {"energy", "energy_photon"})
     read(stem, {"band"}, {"band", "wavelength_nm", "incident_w", "albedo"});
   read("fractions", {}, {"vza_deg", "vaa_deg"});
-  read("compare", {"band"}, {"band", "vza", "brf_radiosity", "brf_photon", "difference", "combined_stderr"});
+  read("compare", {"band"}, {"band", "vza_deg", "vaa_deg", "brf_radiosity", "brf_photon", "difference", "combined_stderr"});
   read("nd", {"band"}, {"band", "wavelength_nm", "vza_deg", "vaa_deg", "brf_a", "brf_b", "nd", "nd_stderr"});
 }
 

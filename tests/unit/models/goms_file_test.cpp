@@ -109,7 +109,7 @@ TEST(GomsFile, CsvHasTheDocumentedColumns) {
   std::string header, first;
   std::getline(in, header);
   std::getline(in, first);
-  EXPECT_EQ(header, "band,vza,vaa,kc,kt,kg,kz,brf");
+  EXPECT_EQ(header, "band,vza_deg,vaa_deg,kc,kt,kg,kz,brf");
   EXPECT_EQ(first.substr(0, 16), "visible,-65,0,0.");
   int lines = 2;
   for (std::string l; std::getline(in, l);) ++lines;

@@ -61,7 +61,9 @@ std::string Progress::human(double v) {
     v /= 1000.0;
     ++k;
   }
-  if (k == 0) return fmt::format("{:.0f}", v);
+  // Whole numbers (counts) as they are; below 100, a rate keeps two significant digits ("0.63 orders/s").
+  if (k == 0 && (v == std::floor(v) || std::abs(v) >= 100)) return fmt::format("{:.0f}", v);
+  if (k == 0) return fmt::format("{:.{}f}", v, std::abs(v) < 1 ? 2 : (std::abs(v) < 10 ? 1 : 0));
   const int digits = v < 10 ? 2 : (v < 100 ? 1 : 0);
   return fmt::format("{:.{}f}{}", v, digits, suffix[k]);
 }

@@ -61,10 +61,13 @@ std::string RunEstimate::summary(const ElementMap& elements) const {
 void check_run_memory(const Experiment& x) {
   const RunEstimate e = estimate_run(x);
   const std::string replicates = x.replicates > 1 ? fmt::format(" in each of {} replicates", x.replicates) : "";
-  check_memory(e.total_bytes(), fmt::format("the run ({}; form factors {} for {} patch sides x {} rays{})",
-                                            e.summary(x.world.elements()), format_bytes(e.form_factor_bytes),
-                                            2 * x.world.geometry().patch_count(),
-                                            x.radiosity_replicate(0).form_factors.rays_per_side, replicates));
+  const std::string detail =
+      x.solver == SolverKind::photon
+          ? fmt::format("photon tallies {} for {} batches", format_bytes(e.photon_bytes), x.photon.batches())
+          : fmt::format("form factors {} for {} patch sides x {} rays{}", format_bytes(e.form_factor_bytes),
+                        2 * x.world.geometry().patch_count(), x.radiosity_replicate(0).form_factors.rays_per_side,
+                        replicates);
+  check_memory(e.total_bytes(), fmt::format("the run ({}; {})", e.summary(x.world.elements()), detail));
 }
 
 }  // namespace sylva

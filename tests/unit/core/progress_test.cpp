@@ -65,6 +65,11 @@ TEST(Progress, DefaultModeQuietSilencesAuto) {
 
 TEST(Progress, HumanAndClock) {
   EXPECT_EQ(Progress::human(999), "999");
+  // Rates below one per second keep their digits: a slow iteration is not "0 orders/s".
+  EXPECT_EQ(Progress::human(0.63), "0.63");
+  EXPECT_EQ(Progress::human(1.64), "1.6");
+  EXPECT_EQ(Progress::human(42.4), "42");
+  EXPECT_EQ(Progress::human(0), "0");
   EXPECT_EQ(Progress::human(1234), "1.23k");
   EXPECT_EQ(Progress::human(56'700'000), "56.7M");
   EXPECT_EQ(Progress::clock(7), "0:07");

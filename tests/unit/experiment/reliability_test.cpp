@@ -135,6 +135,17 @@ TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
         << e.what();
   }
   fs::remove_all(temp_dir("capped2"));
+  // A photon run speaks of what it holds: the batches' tallies, not form factors.
+  const Experiment photons =
+      parse_experiment(std::string(base) + "solver: photon\nphoton: {photons: 100000000, photons_per_batch: 1000}\n", "x.yaml");
+  try {
+    check_run_memory(photons);
+    FAIL();
+  } catch (const LimitError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("; photon tallies 42.7 MB for 100000 batches) needs about"), std::string::npos) << m;
+    EXPECT_EQ(m.find("form factors"), m.find("form factors 0 B")) << m;
+  }
   set_memory_cap(16u << 20);
   const fs::path out = temp_dir("capped") / "out";
   try {

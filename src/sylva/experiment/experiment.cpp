@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/resources.hpp>
 #include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/scene_file.hpp>
 #include <sylva/radiative/replicates.hpp>
@@ -345,12 +346,10 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& text, con
 }
 
 Experiment load_experiment(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw IoError(fmt::format("cannot open '{}'", file.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // A folder or a device is refused by name; the YAML tree takes many times the text.
+  const std::string text = read_text_file(file, 16.0);
   // Relative paths inside the file (meshes) resolve against its folder: YamlMap does it from the name.
-  Experiment x = parse_experiment(ss.str(), file.string());
+  Experiment x = parse_experiment(text, file.string());
   x.path = file;
   x.name = file.stem().string();
   return x;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sylva/core/atomic_file.hpp>
+#include <sylva/core/resources.hpp>
 #include <sylva/experiment/estimate.hpp>
 #include <sylva/version_info.hpp>
 
@@ -19,13 +20,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw IoError(fmt::format("cannot open '{}'", file.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+// An experiment file's text; the YAML tree of it takes many times the text.
+std::string read_text(const std::filesystem::path& file) { return read_text_file(file, 16.0); }
 
 std::vector<SweepAxis> axes_of(YamlMap& top) {
   std::vector<SweepAxis> axes;

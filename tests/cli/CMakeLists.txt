@@ -70,7 +70,7 @@ sylva_bad_input(obj_index obj_index.yaml 1 scene "sylva: error: .*index_out_of_r
 sylva_bad_input(obj_nan obj_nan.yaml 1 scene "sylva: error: .*nan.obj:2: vertex z inf is not finite")
 sylva_bad_input(obj_truncated obj_truncated.yaml 1 scene "sylva: error: .*truncated.obj:3: vertex z '' is not a number")
 sylva_bad_input(obj_degenerate obj_degenerate.yaml 0 scene "mesh degenerate.obj: 3 faces, 1 patches, 2 degenerate faces skipped")
-sylva_bad_input(mesh_device mesh_device.yaml 3 scene "sylva: error: cannot read '/dev/zero': not a regular file")
+sylva_bad_input(mesh_device mesh_device.yaml 1 scene "sylva: error: .*mesh_device.yaml:[0-9]+:[0-9]+: scene.mesh.file: cannot read '/dev/zero': not a regular file")
 sylva_bad_input(grammar_error grammar_error.yaml 1 scene "sylva: error: .*bad_syntax.lsys:3:15: found '\\)', expected an expression")
 # A folder given as the experiment is named as one (it used to read as an empty file: "found nothing").
 sylva_bad_input(experiment_folder . 3 run "sylva: error: cannot read '.*bad/.': not a regular file")

@@ -34,6 +34,39 @@ Tile read_tile(YamlMap& m) {
   m.fail("tile", fmt::format("expected [size_x, size_y] or [x0, x1, y0, y1] in metres, found {} numbers", v.size()));
 }
 
+// The mesh file of scene.mesh, its errors placed at the key.
+std::filesystem::path mesh_path(YamlMap& mesh) { return mesh.resolve_path(mesh.node()["file"].as<std::string>()); }
+
+// scene.tile, or without it the `# sylva-tile` line of the scene's OBJ mesh.
+Tile scene_tile(YamlMap& m) {
+  if (m.has("tile") || !m.has("mesh") || !m.node()["mesh"].IsMap() || !m.node()["mesh"]["file"]) return read_tile(m);
+  YamlMap o = m.map("mesh");
+  std::optional<Tile> t;
+  try {
+    t = read_obj_tile(mesh_path(o));
+  } catch (const IoError& e) {
+    throw InputError(o.where("file"), std::string("scene.mesh.file: ") + e.what());
+  }
+  if (!t) m.fail("tile", "is missing, and the mesh has no '# sylva-tile x0 x1 y0 y1' line to take it from");
+  return *t;
+}
+
+// A mesh whose horizontal extent (its triangles from index `first` on) differs from the tile by more than 1%
+// of the tile's size is named: its LAI and BRF would be those of another tile.
+std::string extent_warning(const Scene& s, std::size_t first, const std::string& file) {
+  Bounds b;
+  for (std::size_t i = first; i < s.triangles().size(); ++i)
+    for (std::uint32_t v : s.triangles()[i].v) b.extend(Vec3(s.vertices()[v]));
+  const Tile& t = s.tile();
+  if (b.empty()) return "";
+  const double dx = std::max(std::abs(b.lo.x - t.x0), std::abs(b.hi.x - t.x1)) / t.size_x();
+  const double dy = std::max(std::abs(b.lo.y - t.y0), std::abs(b.hi.y - t.y1)) / t.size_y();
+  if (std::max(dx, dy) <= 0.01) return "";
+  return fmt::format("warning: mesh {} spans x [{:g}, {:g}], y [{:g}, {:g}] m, the tile x [{:g}, {:g}], y [{:g}, {:g}] m: "
+                     "check scene.tile (a '# sylva-tile' line in the file gives it when scene.tile is left out)",
+                     file, b.lo.x, b.hi.x, b.lo.y, b.hi.y, t.x0, t.x1, t.y0, t.y1);
+}
+
 LeafShape read_shape(YamlMap& m) {
   const std::string s = m.get_or<std::string>("shape", "disc");
   if (s == "disc") return LeafShape::disc;
@@ -192,7 +225,7 @@ Scene build_scene(YamlMap m, SceneReport* report) {
   auto note = [&](std::string s) {
     if (report) report->lines.push_back(std::move(s));
   };
-  Scene scene(read_tile(m));
+  Scene scene(scene_tile(m));
   if (m.has("random_leaves")) {
     YamlMap r = m.map("random_leaves");
     RandomCanopyParams p;
@@ -253,9 +286,17 @@ Scene build_scene(YamlMap m, SceneReport* report) {
     else if (by == "group") opt.component_source = ObjComponentSource::group;
     else if (by != "auto") o.fail("components_from", fmt::format("'{}' is not one of auto, material, group", by));
     o.finish();  // before the file is read
-    const ObjImportReport rep = read_obj(o.resolve_path(file), scene, opt);
+    const std::size_t first = scene.triangles().size();
+    ObjImportReport rep;
+    try {
+      rep = read_obj(o.resolve_path(file), scene, opt);
+    } catch (const IoError& e) {
+      throw InputError(o.where("file"), std::string("scene.mesh.file: ") + e.what());
+    }
     note(fmt::format("mesh {}: {} faces, {} patches, {} degenerate faces skipped", file, rep.faces, rep.patches,
                      rep.degenerate_skipped));
+    const std::string w = extent_warning(scene, first, file);
+    if (!w.empty()) note(w);
   }
   SceneReport local;
   SceneReport& rep = report ? *report : local;

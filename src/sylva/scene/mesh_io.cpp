@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -228,6 +229,25 @@ ObjImportReport read_obj(const std::filesystem::path& path, Scene& scene, const 
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("cannot open '{}': {}", path.string(), std::strerror(errno)));
   return read_obj(in, path.string(), scene, options);
+}
+
+std::optional<Tile> read_obj_tile(const std::filesystem::path& path) {
+  check_input_file(path, 1.0);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(fmt::format("cannot open '{}': {}", path.string(), std::strerror(errno)));
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    std::string_view s = trim(line);
+    if (s.empty() || s.front() != '#') continue;
+    s = s.substr(1);
+    if (next_token(s) != "sylva-tile") continue;
+    std::istringstream values{std::string(s)};
+    Tile t;
+    if (!(values >> t.x0 >> t.x1 >> t.y0 >> t.y1) || !(t.x1 > t.x0 && t.y1 > t.y0))
+      throw InputError(fmt::format("{}:{}: '# sylva-tile{}' is not an extent x0 x1 y0 y1", path.string(), n, std::string(s)));
+    return t;
+  }
+  return std::nullopt;
 }
 
 std::vector<Vec3> disc_polygon(const Disc& d, int segments) {

@@ -46,6 +46,9 @@ struct ObjImportReport {
 // Reads an OBJ into `scene` (appending). Throws InputError with file:line on malformed input
 // (a bad number, a non-finite coordinate, an index out of range) and IoError when unreadable.
 ObjImportReport read_obj(const std::filesystem::path& path, Scene& scene, const ObjImportOptions& options = {});
+// The extent of a `# sylva-tile x0 x1 y0 y1` line of an OBJ file, without reading its geometry (none if it has
+// no such line). Throws IoError if the file cannot be read, InputError naming file:line for a bad extent.
+std::optional<Tile> read_obj_tile(const std::filesystem::path& path);
 ObjImportReport read_obj(std::istream& in, const std::string& name, Scene& scene,
                          const ObjImportOptions& options = {});
 

@@ -197,3 +197,54 @@ TEST(Experiment, BadViewsNameTheirValue) {
             "x.yaml:14:27: sensor.views[0].zenith: 95 is outside [0, 89.9]");
   EXPECT_EQ(error_of(with_sensor("{views: [], rays: 256}")), "x.yaml:14:17: sensor.views: an empty list of views");
 }
+
+namespace {
+
+// An experiment over a 2 m x 2 m soil mesh (two triangles) with `obj_header` at the top of the OBJ file.
+struct MeshTile {
+  std::filesystem::path dir = test::fresh_temp_dir("mesh_tile");
+  MeshTile(const std::string& obj_header) {
+    std::ofstream(dir / "soil.obj") << obj_header << "usemtl soil\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3\nf 1 3 4\n";
+  }
+  std::filesystem::path write(const std::string& scene) const {
+    std::ofstream(dir / "x.yaml") << "bands: [{name: nir, nm: 867}]\nmaterials:\n  soil: {kind: ground, reflectance: [0.5]}\n"
+                                     "scene:\n" << scene << "sun: {zenith: 30}\nsensor: {zenith: 0, rays: 64}\n";
+    return dir / "x.yaml";
+  }
+  ~MeshTile() { std::filesystem::remove_all(dir); }
+};
+
+bool has_line(const Experiment& x, const std::string& part) {
+  for (const std::string& l : x.scene_report.lines)
+    if (l.find(part) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(Experiment, TheTileComesFromTheMeshsOwnLineWhenNotGiven) {
+  const MeshTile m("# sylva-tile -1 1 -1 1\n");
+  const Experiment x = load_experiment(m.write("  mesh: {file: soil.obj}\n"));
+  EXPECT_EQ(x.world.geometry().tile().x0, -1);
+  EXPECT_EQ(x.world.geometry().tile().x1, 1);
+  EXPECT_FALSE(has_line(x, "warning"));
+}
+
+TEST(Experiment, AMeshThatDoesNotMatchTheTileIsNamed) {
+  const MeshTile m("");
+  const Experiment x = load_experiment(m.write("  tile: [3, 3]\n  mesh: {file: soil.obj}\n"));
+  EXPECT_TRUE(has_line(x, "warning: mesh soil.obj spans x [-1, 1], y [-1, 1] m, the tile x [-1.5, 1.5], y [-1.5, 1.5] m"));
+  const Experiment same = load_experiment(m.write("  tile: [2, 2]\n  mesh: {file: soil.obj}\n"));
+  EXPECT_FALSE(has_line(same, "warning"));
+}
+
+TEST(Experiment, MeshFileErrorsNameTheExperimentsKey) {
+  const MeshTile m("");
+  const auto file = m.write("  mesh: {file: soil.obj}\n");
+  const std::string e = test::error_of([&] { load_experiment(file); });
+  EXPECT_NE(e.find("x.yaml:5:3: scene.tile: is missing, and the mesh has no '# sylva-tile x0 x1 y0 y1' line to take it from"),
+            std::string::npos) << e;
+  const std::string missing = test::error_of([&] { load_experiment(m.write("  tile: [2, 2]\n  mesh: {file: none.obj}\n")); });
+  EXPECT_NE(missing.find("x.yaml:6:16: scene.mesh.file: cannot open '"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("none.obj': No such file or directory"), std::string::npos) << missing;
+}

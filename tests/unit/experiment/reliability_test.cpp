@@ -86,7 +86,7 @@ TEST_F(Reliability, PlantPositionsThatAreNotNumbers) {
 TEST_F(Reliability, AMeshThatIsNotARegularFileIsRefused) {
   const std::string mesh = replace_once(base, "  random_leaves: {count: 40, size: 0.05, layer: [0.3, 1.0]}\n",
                                    "  mesh: {file: /dev/zero}\n");
-  EXPECT_EQ(error_of(mesh), "cannot read '/dev/zero': not a regular file");
+  EXPECT_EQ(error_of(mesh), "x.yaml:9:16: scene.mesh.file: cannot read '/dev/zero': not a regular file");
 }
 
 TEST_F(Reliability, ATwoGigabyteMeshIsRefusedUpFront) {

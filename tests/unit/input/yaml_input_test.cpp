@@ -47,7 +47,7 @@ TEST(SceneFile, ErrorsNameFileLineKeyAndValue) {
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4\n"), "exp.yaml:3:1: YAML syntax: end of sequence flow not found");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  random_leaves: {count: 5, size: 0.1, layer: [1, 2], shape: hexagon}\n"),
             "exp.yaml:3:62: scene.random_leaves.shape: 'hexagon' is not a leaf shape (disc, square, triangle)");
-  EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  mesh: {file: missing.obj}\n"), "cannot open 'missing.obj': No such file or directory");
+  EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  mesh: {file: missing.obj}\n"), "exp.yaml:3:16: scene.mesh.file: cannot open 'missing.obj': No such file or directory");
   EXPECT_EQ(scene_error("scene:\n  tile: [4, 4]\n  ground: {}\nextra: 1\n"),
             "exp.yaml:4:1: unknown key 'extra' in the file (known keys: scene)");
 }

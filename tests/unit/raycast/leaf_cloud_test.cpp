@@ -149,3 +149,18 @@ TEST(LeafCloud, FarAwayLeavesAreAnInputError) {
     EXPECT_NE(std::string(e.what()).find("lies more than 1000 tiles outside the tile"), std::string::npos) << e.what();
   }
 }
+
+TEST(LeafCloud, ALeafHundredsOfTilesWideIsAnInputError) {
+  // A disc of radius 1896 m on a 2 m tile (found by fuzzing): an image per tile it overlaps would be 3.6 M
+  // instances; beyond 10^4 images one primitive is refused instead.
+  Scene s(Tile::centred(2, 2));
+  const std::vector<Disc> leaves = {{Vec3f{0, 0, 0}, Vec3f{0, 0, 1}, 1896.1f, no_patch}};
+  s.add_disc_cloud(leaves, std::vector<Vec3>{{0, 0, 1}}, s.add_component("leaf"));
+  try {
+    make_ray_caster(s);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tiles (at most 10^4 periodic images of one primitive or leaf cloud)"), std::string::npos)
+        << e.what();
+  }
+}

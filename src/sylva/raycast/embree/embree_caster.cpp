@@ -212,6 +212,11 @@ void for_each_image(const Tile& t, const Vec3& lo, const Vec3& hi, Fn&& fn) {
       throw InputError(fmt::format("geometry at x [{}, {}] y [{}, {}] m lies more than 1000 tiles outside the tile",
                                    lo.x, hi.x, lo.y, hi.y));
   const long i0 = long(range[0]), i1 = long(range[1]), j0 = long(range[2]), j1 = long(range[3]);
+  // One primitive (or instanced cloud) many tiles wide would take an image per tile it overlaps.
+  if ((i1 - i0 + 1) * (j1 - j0 + 1) > 10000)
+    throw InputError(fmt::format("geometry at x [{}, {}] y [{}, {}] m spans {} x {} tiles (at most 10^4 periodic images of one "
+                                 "primitive or leaf cloud)",
+                                 lo.x, hi.x, lo.y, hi.y, i1 - i0 + 1, j1 - j0 + 1));
   for (long j = j0; j <= j1; ++j)
     for (long i = i0; i <= i1; ++i) {
       if (i == 0 && j == 0) continue;  // the primitive itself

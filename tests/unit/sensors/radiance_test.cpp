@@ -17,12 +17,15 @@ using namespace sylva;
 using namespace sylva::test;
 
 namespace {
-Ray down_at(const RadianceField& f, double x, double y) {
+// A ray straight down from (x, y, z).
+Ray down_from(double x, double y, double z) {
   Ray r;
-  r.origin = {x, y, f.z_top()};
+  r.origin = {x, y, z};
   r.direction = {0, 0, -1};
   return r;
 }
+// The same from above the field's scene.
+Ray down_at(const RadianceField& f, double x, double y) { return down_from(x, y, f.z_top()); }
 }  // namespace
 
 TEST(RadianceField, SingleScatteringIsTheSunOnTheSeenPointAndMultipleTheSolutionsRest) {
@@ -117,13 +120,6 @@ RadiativeScene soil_under_a_leaf() {
   t.add(ComponentOptics::ground("soil", {soil_rho}));
   t.add(ComponentOptics::two_sided("leaf", {0.5}, {0.4}));
   return RadiativeScene(std::move(s), std::move(t), light(30, 0));
-}
-
-Ray down_from(double x, double y, double z) {
-  Ray r;
-  r.origin = {x, y, z};
-  r.direction = {0, 0, -1};
-  return r;
 }
 
 }  // namespace

@@ -34,16 +34,13 @@ Tile read_tile(YamlMap& m) {
   m.fail("tile", fmt::format("expected [size_x, size_y] or [x0, x1, y0, y1] in metres, found {} numbers", v.size()));
 }
 
-// The mesh file of scene.mesh, its errors placed at the key.
-std::filesystem::path mesh_path(YamlMap& mesh) { return mesh.resolve_path(mesh.node()["file"].as<std::string>()); }
-
 // scene.tile, or without it the `# sylva-tile` line of the scene's OBJ mesh.
 Tile scene_tile(YamlMap& m) {
   if (m.has("tile") || !m.has("mesh") || !m.node()["mesh"].IsMap() || !m.node()["mesh"]["file"]) return read_tile(m);
   YamlMap o = m.map("mesh");
   std::optional<Tile> t;
   try {
-    t = read_obj_tile(mesh_path(o));
+    t = read_obj_tile(o.resolve_path(o.get<std::string>("file")));
   } catch (const IoError& e) {
     throw InputError(o.where("file"), std::string("scene.mesh.file: ") + e.what());
   }

@@ -244,6 +244,9 @@ TEST(Experiment, MeshFileErrorsNameTheExperimentsKey) {
   const std::string e = test::error_of([&] { load_experiment(file); });
   EXPECT_NE(e.find("x.yaml:5:3: scene.tile: is missing, and the mesh has no '# sylva-tile x0 x1 y0 y1' line to take it from"),
             std::string::npos) << e;
+  // A file that is not a name (found by fuzzing: it used to escape as a YAML exception).
+  const std::string not_a_name = test::error_of([&] { load_experiment(m.write("  mesh: {file: {a: 1}}\n")); });
+  EXPECT_NE(not_a_name.find("x.yaml:5:16: scene.mesh.file: expected a text value, found a mapping"), std::string::npos) << not_a_name;
   const std::string missing = test::error_of([&] { load_experiment(m.write("  tile: [2, 2]\n  mesh: {file: none.obj}\n")); });
   EXPECT_NE(missing.find("x.yaml:6:16: scene.mesh.file: cannot open '"), std::string::npos) << missing;
   EXPECT_NE(missing.find("none.obj': No such file or directory"), std::string::npos) << missing;

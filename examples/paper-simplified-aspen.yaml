@@ -32,7 +32,7 @@ scene:
       lad: spherical
   ground: {facet: 0.1}
 sun: {zenith: 45, azimuth: 180}
-radiosity: {sun_samples: 64}   # porous facets draw the sun's interception per sample: more samples, less noise
+radiosity: {sun_samples: 256}   # porous facets: the gap field makes nearby samples agree, so more are needed
 sensor:
   type: orthographic
   plane: principal

@@ -62,9 +62,14 @@ class PorousCaster final : public RayCaster {
 
   bool occluded(const Ray& ray) const override {
     const std::uint64_t h = hash_ray(m_seed, ray);
-    // From a facet, the light arriving along -d interacts with the point with a(x, d); the rest passes.
-    if (const auto c = origin_crown(ray))
-      if (uniform(h, 0) >= interception(m_crowns->crowns()[*c], ray.origin, ray.direction)) return true;
+    // From a facet, the light arriving along -d interacts with the point with a(x, d); the rest passes. With
+    // Ray::realised_origin, as the gap field decides for the line (the direct sun a solver deposits on the
+    // facet: then it is the light the field lets no further); otherwise by this ray's own trial.
+    if (const auto c = origin_crown(ray)) {
+      const bool interacts = ray.realised_origin ? !passes(*c, ray.origin, ray.direction, h, 0)
+                                                 : uniform(h, 0) < interception(m_crowns->crowns()[*c], ray.origin, ray.direction);
+      if (!interacts) return true;
+    }
     if (!m_base->occluded(ray)) return false;
     return walk(ray, h, 1).hit();
   }

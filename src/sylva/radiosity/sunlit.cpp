@@ -45,7 +45,11 @@ DirectSun compute_direct_sun(const RadiativeScene& world, int samples, std::uint
         // black back, lit on a slope, still absorbs its share).
         if (c == 0 || (c < 0 && optics.back_interior)) continue;
         ++rays;
-        if (caster.occluded(Ray::leaving(sp, sun))) continue;
+        // The sun deposited here is what the scene's realisation of a stochastic surface at the point
+        // intercepts (a porous facet's gap field), so that it is the light passing the point misses.
+        Ray to_sun = Ray::leaving(sp, sun);
+        to_sun.realised_origin = true;
+        if (caster.occluded(to_sun)) continue;
         ++lit;
         (c > 0 ? cf : cb) += std::abs(c);
       }

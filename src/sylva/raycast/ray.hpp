@@ -18,6 +18,11 @@ struct Ray {
   PatchId exclude_patch = no_patch;
   std::uint32_t exclude_triangle = no_index;
   std::int16_t exclude_dx = 0, exclude_dy = 0;  // which periodic image of it (SurfacePoint::image_dx)
+  // For occluded() from a stochastic surface (a porous crown facet, crowns/porous_caster.hpp): whether the
+  // light arriving along -direction interacts at the origin as the scene's one realisation of that surface
+  // decides (the direct sun a solver deposits there, which must be what the light passing it misses), or by a
+  // draw of this ray (a sensor's single scattering, whose expected value the surface's exitance already holds).
+  bool realised_origin = false;
 
   // A ray leaving a surface point in direction dir (either side of the patch).
   static Ray leaving(const SurfacePoint& p, const Vec3& dir) {

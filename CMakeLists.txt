@@ -30,6 +30,14 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)  # brf.nc (experiment/netcdf_output.hpp)
+# Runs over MPI ranks (core/distributed.hpp, docs/distributed.md): on when MPI is found. A build with it
+# still runs as one process without a launcher.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: the C++ bindings are deprecated
+find_package(MPI COMPONENTS CXX QUIET)
+option(SYLVA_WITH_MPI "Run over MPI ranks under mpirun/srun" ${MPI_CXX_FOUND})
+if(SYLVA_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SYLVA_WITH_MPI is on but MPI was not found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 
 add_library(sylva_warnings INTERFACE)
 target_compile_options(sylva_warnings INTERFACE -Wall -Wextra)

@@ -3,13 +3,20 @@
 // 3 an I/O error, 4 a limit reached (a memory estimate above --max-memory or the available memory, a
 // string or patch limit), 70 an internal error (a bug: please report it), 130 interrupted by SIGINT,
 // 143 by SIGTERM (128 + the signal; docs/reliability.md).
+// Under an MPI launcher (mpirun -np R sylva run ...; docs/distributed.md) every rank runs the same command:
+// rank 0 alone shows progress, prints and writes the outputs, and an error on any rank ends the whole job
+// with that rank's message and exit code (MPI_Abort), so no rank is left waiting.
 
+#include <chrono>
+#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include <sylva/core/cancel.hpp>
+#include <sylva/core/distributed.hpp>
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
@@ -18,8 +25,39 @@
 
 #include "commands.hpp"
 
+namespace {
+
+// The end of a run that failed: the exit code, after the message. Over several ranks the job ends on every
+// rank with it. An input error is the same on every rank (they read the same files), so only rank 0 says
+// it; another rank waits for rank 0 to end the job, and ends it itself (with its message) if rank 0 did
+// not fail.
+int fail(const std::string& message, int code, bool same_on_every_rank = false) {
+  using namespace sylva;
+  const Ranks& r = ranks();
+  if (!r.distributed()) {
+    fmt::print(stderr, "{}\n", message);
+    return code;
+  }
+  if (r.root()) r.abort(message, code);
+  if (same_on_every_rank) std::this_thread::sleep_for(std::chrono::seconds(10));
+  r.abort(fmt::format("sylva: rank {} of {}: {}", r.rank(), r.size(), message.substr(message.find(':') + 2)), code);
+}
+
+// Worker threads per rank: all cores, or with several ranks on one node, an equal share of them.
+int default_threads() {
+  const int node = sylva::ranks_on_this_node();
+  if (node <= 1) return 0;
+  return std::max(1, int(std::thread::hardware_concurrency()) / node);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace sylva;
+  start_ranks(argc, argv);
+  struct StopRanks {
+    ~StopRanks() { stop_ranks(); }
+  } stop;  // every normal return ends MPI (a failure ends the job in fail())
   CLI::App app{"sylva: radiation regime of 3D vegetation canopies", "sylva"};
   app.require_subcommand(0, 1);
   cli::GlobalOptions global;
@@ -53,28 +91,27 @@ int main(int argc, char** argv) {
     return 2;
   }
   // Subcommands run from their callbacks, invoked here so errors are translated in one place.
+  if (!ranks().root()) {
+    global.quiet = true;  // rank 0 reports
+    if (!std::freopen("/dev/null", "w", stdout)) return fail("sylva: error: cannot silence a rank's output", 3);
+  }
   try {
     if (global.quiet) Progress::set_default_mode(ProgressMode::Quiet);
-    set_thread_count(global.threads);
+    set_thread_count(global.threads ? global.threads : default_threads());
     if (!max_memory.empty()) set_memory_cap(parse_bytes(max_memory));
     install_cancel_handlers();
     for (const auto& c : commands)
       if (c.app->parsed()) c.run();
   } catch (const InputError& e) {
-    fmt::print(stderr, "sylva: error: {}\n", e.what());
-    return 1;
+    return fail(fmt::format("sylva: error: {}", e.what()), 1, true);
   } catch (const IoError& e) {
-    fmt::print(stderr, "sylva: error: {}\n", e.what());
-    return 3;
+    return fail(fmt::format("sylva: error: {}", e.what()), 3);
   } catch (const LimitError& e) {
-    fmt::print(stderr, "sylva: error: {}\n", e.what());
-    return 4;
+    return fail(fmt::format("sylva: error: {}", e.what()), 4, true);
   } catch (const Cancelled& e) {
-    fmt::print(stderr, "sylva: {}\n", e.what());
-    return 128 + (e.signal() ? e.signal() : 2);
+    return fail(fmt::format("sylva: {}", e.what()), 128 + (e.signal() ? e.signal() : 2), true);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "sylva: internal error: {}\n", e.what());
-    return 70;
+    return fail(fmt::format("sylva: internal error: {}", e.what()), 70);
   }
   return 0;
 }

@@ -11,6 +11,7 @@ add_library(sylva_core
   band_response.cpp
   band_sets.cpp
   cancel.cpp
+  distributed.cpp
   error.cpp
   progress.cpp
   resources.cpp
@@ -21,4 +22,8 @@ add_library(sylva_core
 target_include_directories(sylva_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(sylva_core sylva_version_info)
 target_link_libraries(sylva_core PUBLIC fmt::fmt TBB::tbb Threads::Threads PRIVATE sylva_warnings)
+if(SYLVA_WITH_MPI)
+  target_link_libraries(sylva_core PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sylva_core PRIVATE SYLVA_WITH_MPI=1)
+endif()
 add_library(sylva::core ALIAS sylva_core)

@@ -10,6 +10,7 @@
 
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/core/cancel.hpp>
+#include <sylva/core/distributed.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/experiment/estimate.hpp>
 #include <sylva/experiment/netcdf_output.hpp>
@@ -289,6 +290,7 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors}, {"sunlit", r.seconds_sun},
                    {"iteration", r.seconds_iteration}, {"brf", res.primary().seconds_brf}, {"total", res.seconds_total}};
   j["threads"] = thread_count();
+  j["ranks"] = ranks().size();
   j["warnings"] = res.warnings;
   j["skipped"] = res.skipped;
   nlohmann::ordered_json files = nlohmann::json::array();
@@ -419,11 +421,18 @@ std::vector<std::string> planned_outputs(const Experiment& x, const RunOptions& 
 RunResult run_experiment(const Experiment& x, const RunOptions& o) {
   check_run_memory(x, o.outputs_of(x));  // refuse up front, before the folder is touched
   const auto t0 = Clock::now();
-  prepare_folder(o.out, o.force);
+  // Over several ranks (core/distributed.hpp) every rank solves its share and holds the whole result; rank 0
+  // alone touches the folder and writes.
+  const bool writes = ranks().root();
+  if (writes) prepare_folder(o.out, o.force);
   RunResult res;
   x.world.caster();  // the acceleration structure, built now so that its time counts as the scene's
   res.seconds_scene = since(t0);
   for (const auto& solver : make_solvers(x)) res.runs.push_back(solve_and_sense(*solver, x, x.world));
+  if (!writes) {
+    res.seconds_total = since(t0);
+    return res;
+  }
   if (res.primary().solution.radiosity) {
     const SunFluxCheck sun = check_sun_flux(x.world, res.primary().solution, 0.005, 1 << 16, x.seed);
     if (!sun.warning.empty()) res.warnings.push_back(sun.warning);

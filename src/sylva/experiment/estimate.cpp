@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/distributed.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/resources.hpp>
 #include <sylva/core/sampling.hpp>
@@ -50,12 +51,17 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
     const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
-    // Every ray's target while casting, then the inverted lists of at most as many entries.
-    e.form_factor_bytes =
-        replicates * (sides * k * 2 * sizeof(std::uint32_t) + sides * (sizeof(std::uint64_t) + 3 * sizeof(std::uint16_t)));
+    // Every ray's target while casting, then the inverted lists of at most as many entries. Over R ranks a
+    // rank casts its 1/R of the rays and keeps the lists of its 1/R of the receivers, but while they are
+    // exchanged it holds its rays as (receiver, source) pairs both sent and received: 16 bytes a ray.
+    const std::uint64_t r_n = std::uint64_t(ranks().size());
+    const std::uint64_t per_ray = r_n > 1 ? 2 * sizeof(std::uint64_t) : 2 * sizeof(std::uint32_t);
+    e.form_factor_bytes = replicates * ((sides * k + r_n - 1) / r_n * per_ray +
+                                        sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t)));
     // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles;
     // with replicates, four more for their mean and two for each replicate's exitances, kept for the BRF.
-    e.solution_bytes = (replicates > 1 ? 12 + 2 * replicates : 8) * sides * bands * sizeof(double);
+    // Every rank holds them whole, and over several ranks one more to share them through.
+    e.solution_bytes = ((replicates > 1 ? 12 + 2 * replicates : 8) + (r_n > 1 ? 1 : 0)) * sides * bands * sizeof(double);
     e.form_factor_rays = emitting_sides(x.world) * k * replicates;
     e.sun_rays = patches * std::uint64_t(one.sun_samples) * replicates;
     e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray
@@ -77,8 +83,9 @@ std::string RunEstimate::summary(const ElementMap& elements) const {
   if (photons) rays += fmt::format(", {} photons", Progress::human(double(photons)));
   const std::string patches = elements.split() ? fmt::format("{} patches ({} elements)", elements.patches, elements.elements())
                                                : fmt::format("{} patches", elements.patches);
-  return fmt::format("estimate: {}, {} of memory (scene {}, form factors {}, solution {}, outputs {}), {}", patches,
-                     format_bytes(total_bytes()), format_bytes(scene_bytes), format_bytes(form_factor_bytes),
+  const std::string per_rank = ranks().distributed() ? fmt::format(" per rank (of {}; the scene on every rank)", ranks().size()) : "";
+  return fmt::format("estimate: {}, {} of memory{} (scene {}, form factors {}, solution {}, outputs {}), {}", patches, format_bytes(total_bytes()), per_rank,
+                     format_bytes(scene_bytes), format_bytes(form_factor_bytes),
                      format_bytes(solution_bytes + photon_bytes), format_bytes(output_bytes), rays);
 }
 

@@ -29,6 +29,11 @@ struct RadiosityReport {
   std::uint64_t buried_rays = 0;
   std::size_t form_factor_bytes = 0;  // hit lists, or the dense matrix
   double seconds_form_factors = 0, seconds_sun = 0, seconds_iteration = 0;
+  // Over several ranks (docs/distributed.md): how many, and the bytes this rank received from the others
+  // while building the hit lists and over all orders (with the final solution). form_factor_bytes is this
+  // rank's.
+  int ranks = 1;
+  std::uint64_t exchanged_bytes_form_factors = 0, exchanged_bytes_iteration = 0;
 };
 
 // Work the photon tracer did.

@@ -1,5 +1,6 @@
 add_library(sylva_radiosity
   form_factors.cpp
+  partition.cpp
   sunlit.cpp
   setup.cpp
   solver.cpp

@@ -10,6 +10,7 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/raycast/emission.hpp>
+#include <sylva/radiosity/partition.hpp>
 
 namespace sylva {
 namespace {
@@ -142,18 +143,19 @@ class SideEmitter {
 };
 
 // Per-receiver lists of the sources of `targets` (K per side; sides without rays skipped): a counting
-// sort, sources in increasing order. The receivers are split into ranges, one task each: every task reads
-// all the targets (a stream) and counts and places only its own receivers' rays (the random writes), so
-// the result does not depend on the threads.
+// sort, sources in increasing order, the lists in slot order (slot_of(side): 2 * position + side bit). The
+// slots are split into ranges, one task each: every task reads all the targets (a stream) and counts and
+// places only its own receivers' rays (the random writes), so the result does not depend on the threads.
 void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k,
-                    std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
+                    const std::vector<std::uint32_t>& position, std::vector<std::uint64_t>& offsets,
+                    std::vector<std::uint32_t>& sources) {
   const std::size_t sides = rays.size();
   offsets.assign(sides + 1, 0);
   const std::size_t parts = std::min<std::size_t>(sides, std::size_t(std::max(1, thread_count())));
   const auto range = [&](std::size_t part) {
     return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(sides * part / parts), std::uint32_t(sides * (part + 1) / parts));
   };
-  // op(t, s) for every ray of side s that reached side t, each task over its range of receivers.
+  // op(slot, s) for every ray of side s that reached the side in `slot`, each task over its range of slots.
   const auto for_each_ray = [&](const auto& op) {
     parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
       for (std::size_t part = begin; part < end; ++part) {
@@ -162,7 +164,9 @@ void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector
           if (!rays[s]) continue;
           for (int r = 0; r < k; ++r) {
             const std::uint32_t t = targets[s * k + r];
-            if (t >= lo && t < hi) op(t, s);
+            if (t >= to_itself) continue;
+            const std::uint32_t slot = 2 * position[t / 2] + (t & 1u);
+            if (slot >= lo && slot < hi) op(slot, s);
           }
         }
       }
@@ -177,16 +181,108 @@ void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector
 
 }  // namespace
 
+namespace {
+
+// The per-side counts of a build, indexed by side.
+struct CountArrays {
+  std::vector<std::uint16_t>&rays, &sky, &lost, &returned;
+};
+
+// Casts the rays of both sides of the patches at positions [begin, end) of `order` (the sides that emit),
+// side s's K targets to target_of(s, position - begin), its counts into `counts`. Returns the buried draws.
+template <typename TargetOf>
+std::uint64_t cast_sides(const RadiativeScene& world, const FormFactorOptions& options, std::span<const std::uint8_t> emits,
+                         std::span<const PatchId> order, std::size_t begin, std::size_t end, TargetOf&& target_of,
+                         CountArrays counts, Progress* progress) {
+  const std::pair<int, int> grid = stratified_grid(options.rays_per_side);
+  const int k = std::min(65535, grid.first * grid.second);
+  const int tries = std::clamp(65535 / k, 1, 64);  // draws per ray when a caster returns rays (porous facets)
+  std::atomic<std::uint64_t> buried_total{0};
+  // One random stream per side, so results do not depend on the chunking, the threads or the ranks; the
+  // sides in the patches' spatial order.
+  parallel_for_chunks(2 * (end - begin), 64, [&](std::size_t b, std::size_t e, std::size_t) {
+    SideEmitter emitter(world, grid, tries);
+    std::uint64_t buried = 0;
+    for (std::size_t i = b; i < e; ++i) {
+      const std::size_t local = i / 2;
+      const std::size_t s = 2 * std::size_t(order[begin + local]) + (i & 1u);
+      if (!emits[s]) continue;
+      const SideCounts n = emitter.emit(s, options.seed, target_of(s, local));
+      counts.rays[s] = std::uint16_t(n.attempts);
+      counts.sky[s] = std::uint16_t(n.sky);
+      counts.lost[s] = std::uint16_t(n.lost);
+      counts.returned[s] = std::uint16_t(n.returned);
+      buried += n.buried;
+    }
+    buried_total += buried;
+    if (progress) progress->add(std::uint64_t(e - b) * k);
+  });
+  return buried_total;
+}
+
+// The rays of this rank's sides (targets, K per side, in the order of its positions) sent to the ranks that
+// own their receivers, as (receiver << 32 | source) pairs; what the others sent to this rank comes back.
+std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& part, std::vector<std::uint32_t>& targets,
+                                                          const std::vector<std::uint16_t>& rays, int k) {
+  const auto for_each_ray = [&](const auto& op) {
+    for (std::size_t at = part.begin(); at < part.end(); ++at)
+      for (std::size_t bit = 0; bit < 2; ++bit) {
+        const std::size_t s = 2 * std::size_t(part.patch_at(at)) + bit, slot = 2 * (at - part.begin()) + bit;
+        if (!rays[s]) continue;
+        for (int r = 0; r < k; ++r) {
+          const std::uint32_t t = targets[slot * std::size_t(k) + std::size_t(r)];
+          if (t < to_itself) op(t, s);
+        }
+      }
+  };
+  std::vector<std::size_t> count(std::size_t(part.parts()), 0);
+  for_each_ray([&](std::uint32_t t, std::size_t) { ++count[std::size_t(part.owner(PatchId(t / 2)))]; });
+  std::vector<std::vector<std::uint64_t>> send(std::size_t(part.parts()));
+  for (std::size_t r = 0; r < send.size(); ++r) send[r].reserve(count[r]);
+  for_each_ray([&](std::uint32_t t, std::size_t s) {
+    send[std::size_t(part.owner(PatchId(t / 2)))].push_back(std::uint64_t(t) << 32 | std::uint64_t(s));
+  });
+  std::vector<std::uint32_t>().swap(targets);
+  return ranks().exchange(send);
+}
+
+// Per-receiver lists of the received (receiver, source) pairs, in slot order, sources in increasing order
+// as on one rank.
+void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received, std::size_t sides,
+                     std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
+  const auto slot_of = [&](std::uint64_t pair) {
+    const std::uint32_t t = std::uint32_t(pair >> 32);
+    return 2 * std::size_t(part.position_of(PatchId(t / 2))) + (t & 1u);
+  };
+  offsets.assign(sides + 1, 0);
+  for (const auto& from : received)
+    for (std::uint64_t pair : from) ++offsets[slot_of(pair) + 1];
+  for (std::size_t s = 0; s < sides; ++s) offsets[s + 1] += offsets[s];
+  sources.resize(offsets[sides]);
+  std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
+  for (auto& from : received) {
+    for (std::uint64_t pair : from) sources[fill[slot_of(pair)]++] = std::uint32_t(pair);
+    std::vector<std::uint64_t>().swap(from);
+  }
+  parallel_for_chunks(2 * part.own_patches(), 512, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t slot = 2 * part.begin() + b; slot < 2 * part.begin() + e; ++slot)
+      std::sort(sources.begin() + std::ptrdiff_t(offsets[slot]), sources.begin() + std::ptrdiff_t(offsets[slot + 1]));
+  });
+}
+
+}  // namespace
+
 FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOptions& options,
-                               std::span<const std::uint8_t> emits, Progress* progress) {
+                               std::span<const std::uint8_t> emits, Progress* progress, const PatchPartition* partition) {
   const Scene& scene = world.geometry();
   if (options.rays_per_side < 1 || options.rays_per_side > 65535)
     throw InputError(fmt::format("rays per side {} is outside [1, 65535]", options.rays_per_side));
   const std::size_t sides = 2 * scene.patch_count();
   SYLVA_CHECK(emits.size() == sides, "{} emission flags for {} sides", emits.size(), sides);
+  SYLVA_CHECK(!partition || partition->patch_count() == scene.patch_count(), "a partition of {} patches for {}",
+              partition ? partition->patch_count() : 0, scene.patch_count());
   const std::pair<int, int> grid = stratified_grid(options.rays_per_side);
   const int k = std::min(65535, grid.first * grid.second);
-  const int tries = std::clamp(65535 / k, 1, 64);  // draws per ray when a caster returns rays (porous facets)
   if (sides > std::size_t(to_itself) - 1) throw LimitError(fmt::format("{} patch sides exceed the 32-bit side index", sides));
 
   FormFactors ff;
@@ -195,35 +291,41 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
   ff.m_sky.assign(sides, 0);
   ff.m_lost.assign(sides, 0);
   ff.m_returned.assign(sides, 0);
-  std::vector<std::uint32_t> targets(sides * std::size_t(k));
-
+  const CountArrays counts{ff.m_rays, ff.m_sky, ff.m_lost, ff.m_returned};
   const auto t0 = std::chrono::steady_clock::now();
-  // Casting: one random stream per side, so results do not depend on the chunking or the threads; the
-  // sides in the patches' spatial order.
-  const std::vector<PatchId> order = spatial_patch_order(scene);
-  std::atomic<std::uint64_t> buried_total{0};
-  parallel_for_chunks(sides, 64, [&](std::size_t begin, std::size_t end, std::size_t) {
-    SideEmitter emitter(world, grid, tries);
-    std::uint64_t buried = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::size_t s = 2 * std::size_t(order[i / 2]) + (i & 1u);
-      if (!emits[s]) continue;
-      const SideCounts n = emitter.emit(s, options.seed, targets.data() + s * std::size_t(k));
-      ff.m_rays[s] = std::uint16_t(n.attempts);
-      ff.m_sky[s] = std::uint16_t(n.sky);
-      ff.m_lost[s] = std::uint16_t(n.lost);
-      ff.m_returned[s] = std::uint16_t(n.returned);
-      buried += n.buried;
-    }
-    buried_total += buried;
-    if (progress) progress->add(std::uint64_t(end - begin) * k);
-  });
-
+  const bool split = partition && partition->distributed();
+  std::vector<std::uint32_t> targets;
+  const std::vector<PatchId> own_order = partition ? std::vector<PatchId>() : spatial_patch_order(scene);
+  const std::span<const PatchId> in_order = partition ? partition->order() : std::span<const PatchId>(own_order);
+  ff.m_position.resize(scene.patch_count());
+  for (std::size_t at = 0; at < in_order.size(); ++at) ff.m_position[in_order[at]] = std::uint32_t(at);
+  if (!split) {
+    targets.resize(sides * std::size_t(k));
+    ff.m_buried = cast_sides(
+        world, options, emits, in_order, 0, scene.patch_count(),
+        [&](std::size_t s, std::size_t) { return targets.data() + s * std::size_t(k); }, counts, progress);
+  } else {
+    const PatchPartition& part = *partition;
+    targets.resize(2 * part.own_patches() * std::size_t(k));
+    std::uint64_t buried = cast_sides(
+        world, options, emits, part.order(), part.begin(), part.end(),
+        [&](std::size_t s, std::size_t local) { return targets.data() + (2 * local + (s & 1u)) * std::size_t(k); }, counts,
+        progress);
+    for (std::vector<std::uint16_t>* v : {&ff.m_rays, &ff.m_sky, &ff.m_lost, &ff.m_returned}) part.share(std::span<std::uint16_t>(*v), 2);
+    ranks().sum_exact(std::span<std::uint64_t>(&buried, 1));
+    ff.m_buried = buried;
+  }
   const auto t1 = std::chrono::steady_clock::now();
   ff.m_seconds_casting = std::chrono::duration<double>(t1 - t0).count();
-  ff.m_buried = buried_total;
   for (std::size_t s = 0; s < sides; ++s) ff.m_total_rays += ff.m_rays[s];
-  invert_targets(targets, ff.m_rays, k, ff.m_offsets, ff.m_sources);
+  if (!split) {
+    invert_targets(targets, ff.m_rays, k, ff.m_position, ff.m_offsets, ff.m_sources);
+  } else {
+    std::vector<std::vector<std::uint64_t>> received = send_to_receivers(*partition, targets, ff.m_rays, k);
+    for (std::size_t r = 0; r < received.size(); ++r)
+      if (int(r) != ranks().rank()) ff.m_exchanged += received[r].size() * sizeof(std::uint64_t);
+    invert_received(*partition, received, sides, ff.m_offsets, ff.m_sources);
+  }
   ff.m_seconds_inversion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return ff;
 }
@@ -237,6 +339,7 @@ double FormFactors::factor(std::uint32_t from, std::uint32_t to) const {
 
 std::size_t FormFactors::memory_bytes() const {
   return m_offsets.size() * sizeof(std::uint64_t) + m_sources.size() * sizeof(std::uint32_t) +
+         m_position.size() * sizeof(std::uint32_t) +
          4 * m_rays.size() * sizeof(std::uint16_t);
 }
 

@@ -18,6 +18,9 @@
 // The lists are kept inverted, per receiving side, so that a gather over them moves all bands at once
 // and conserves energy exactly: every ray of side i carries the same share B_i A_i / K of its flux.
 // They depend only on geometry: computed once, reused for every band, iteration and optical property.
+// Over several ranks (radiosity/partition.hpp) each rank casts the rays of the sides it owns; the rays are
+// then exchanged so that each rank keeps the lists of its own receivers only (every list the same as on one
+// rank: sources in increasing order), while the per-side counts (rays, sky, lost, returned) are on every rank.
 
 #include <cstdint>
 #include <span>
@@ -27,6 +30,8 @@
 #include <sylva/radiative/radiative_scene.hpp>
 
 namespace sylva {
+
+class PatchPartition;
 
 // The patches in Morton (Z-curve) order of their centroids within the scene's bounds: work done patch
 // after patch in this order casts rays that start near each other and meet the same parts of the
@@ -43,9 +48,11 @@ struct FormFactorOptions {
 class FormFactors {
  public:
   // Casts through the scene's caster. emits[s] == 0 marks a side that casts no rays (the black back of a
-  // one-sided soil).
+  // one-sided soil). With a partition over several ranks, a collective call: incoming() holds the lists of
+  // this rank's receivers only.
   static FormFactors build(const RadiativeScene& scene, const FormFactorOptions& options,
-                           std::span<const std::uint8_t> emits, Progress* progress = nullptr);
+                           std::span<const std::uint8_t> emits, Progress* progress = nullptr,
+                           const PatchPartition* partition = nullptr);
 
   std::size_t side_count() const { return m_rays.size(); }
   std::uint32_t rays(std::uint32_t side) const { return m_rays[side]; }
@@ -58,9 +65,11 @@ class FormFactors {
   }
   // Cosine-weighted fraction of the side's hemisphere that sees the sky.
   double sky_fraction(std::uint32_t side) const { return m_rays[side] ? double(m_sky[side]) / m_rays[side] : 0.0; }
-  // The sides whose rays reached `side`, one entry per ray, in increasing order.
+  // The sides whose rays reached `side`, one entry per ray, in increasing order. The lists are stored in
+  // the patches' spatial order (the partition's), the order in which the solver gathers them.
   std::span<const std::uint32_t> incoming(std::uint32_t side) const {
-    return {m_sources.data() + m_offsets[side], m_sources.data() + m_offsets[side + 1]};
+    const std::size_t slot = 2 * std::size_t(m_position[side / 2]) + (side & 1u);
+    return {m_sources.data() + m_offsets[slot], m_sources.data() + m_offsets[slot + 1]};
   }
   // F(from -> to) estimated from the lists.
   double factor(std::uint32_t from, std::uint32_t to) const;
@@ -72,15 +81,19 @@ class FormFactors {
   // Wall seconds of the build's two stages: casting the rays, inverting them into per-receiver lists.
   double seconds_casting() const { return m_seconds_casting; }
   double seconds_inversion() const { return m_seconds_inversion; }
+  // Bytes of this rank's hit lists and counts.
   std::size_t memory_bytes() const;
+  // Bytes this rank received from the others while building (0 on one rank).
+  std::uint64_t exchanged_bytes() const { return m_exchanged; }
   int rays_per_side() const { return m_k; }
 
  private:
   int m_k = 0;
-  std::vector<std::uint64_t> m_offsets;
+  std::vector<std::uint64_t> m_offsets;    // per slot 2 * position + side bit, and one past the end
+  std::vector<std::uint32_t> m_position;   // per patch, its place in the spatial order
   std::vector<std::uint32_t> m_sources;
   std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;
-  std::uint64_t m_total_rays = 0, m_buried = 0;
+  std::uint64_t m_total_rays = 0, m_buried = 0, m_exchanged = 0;
   double m_seconds_casting = 0, m_seconds_inversion = 0;
 };
 

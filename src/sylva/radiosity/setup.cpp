@@ -18,12 +18,21 @@ const DirectSun& GeometryCache::direct_sun(const RadiativeScene& scene, const Ra
   const Vec3 sun = scene.light().sun_direction();
   if (!m_sun_scene || !m_sun_scene->shares_geometry(scene) || length(m_sun_scene->light().sun_direction() - sun) > 1e-12) {
     const auto t0 = Clock::now();
-    Progress progress("sunlit fractions", std::uint64_t(scene.geometry().patch_count()) * stratified_count(o.sun_samples), "rays");
-    m_direct = compute_direct_sun(scene, o.sun_samples, o.sun_seed ? o.sun_seed : o.form_factors.seed, &progress);
+    const PatchPartition& part = partition(scene);
+    Progress progress("sunlit fractions", std::uint64_t(part.own_patches()) * stratified_count(o.sun_samples), "rays");
+    m_direct = compute_direct_sun(scene, o.sun_samples, o.sun_seed ? o.sun_seed : o.form_factors.seed, &progress, &part);
     m_sun_scene = scene;
     m_seconds_sun = seconds_since(t0);
   }
   return m_direct;
+}
+
+const PatchPartition& GeometryCache::partition(const RadiativeScene& scene) {
+  if (!m_partition || !m_partition_scene->shares_geometry(scene) || m_partition->parts() != ranks().size()) {
+    m_partition.emplace(scene.geometry());
+    m_partition_scene = scene;
+  }
+  return *m_partition;
 }
 
 std::vector<std::uint8_t> emitting_sides(const RadiativeScene& scene) {

@@ -11,6 +11,7 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/radiative/patch_optics.hpp>
 #include <sylva/radiative/solution.hpp>
+#include <sylva/radiosity/partition.hpp>
 #include <sylva/radiosity/solver.hpp>
 #include <sylva/radiosity/sunlit.hpp>
 
@@ -28,6 +29,9 @@ class GeometryCache {
   bool needs_form_factors(const RadiativeScene& scene, const std::vector<std::uint8_t>& emits);
   // The sunlit fractions of the scene's sun, computed when the geometry or the sun changed.
   const DirectSun& direct_sun(const RadiativeScene& scene, const RadiosityOptions& options);
+  // The scene's patches split over the active ranks (radiosity/partition.hpp), made again when the geometry
+  // or the number of ranks changed.
+  const PatchPartition& partition(const RadiativeScene& scene);
   double seconds_sun() const { return m_seconds_sun; }
 
  private:
@@ -36,6 +40,8 @@ class GeometryCache {
   std::optional<RadiativeScene> m_sun_scene;
   DirectSun m_direct;
   double m_seconds_sun = 0;
+  std::optional<RadiativeScene> m_partition_scene;
+  std::optional<PatchPartition> m_partition;
 };
 
 // The sides that cast form-factor rays: all but the black backs of one-sided components (soil).

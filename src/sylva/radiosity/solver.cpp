@@ -8,6 +8,7 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/sampling.hpp>
+#include <sylva/radiosity/partition.hpp>
 #include <sylva/radiosity/setup.hpp>
 
 namespace sylva {
@@ -17,12 +18,16 @@ using radiosity_detail::Clock;
 using radiosity_detail::seconds_since;
 
 // The order-by-order sum over the hit lists. Per side and band: dh the irradiance an order brings, db the
-// exitance it makes, flux what each of the side's rays carries.
+// exitance it makes, flux what each of the side's rays carries. The work is over the partition's patches
+// that this rank owns (all of them on one rank), in chunks of its spatial order; every sum over the sides is
+// taken per chunk and the chunks added in order (Ranks::ordered_sum), so the result does not depend on the
+// threads or the ranks. After each order the ranks share their sides' flux (the one exchange per order);
+// at the end, their exitance and irradiance, so that every rank holds the whole solution.
 class HitListIteration {
  public:
   HitListIteration(const FormFactors& ff, const PatchOptics& optics, const std::vector<double>& area,
-                   RadiativeSolution& sol, std::vector<double> h0)
-      : m_ff(ff), m_optics(optics), m_area(area), m_sol(sol), m_sides(ff.side_count()), m_nb(optics.bands),
+                   const PatchPartition& part, RadiativeSolution& sol, std::vector<double> h0)
+      : m_ff(ff), m_optics(optics), m_area(area), m_part(part), m_sol(sol), m_sides(ff.side_count()), m_nb(optics.bands),
         m_dh(std::move(h0)), m_db(m_sides * m_nb, 0.0), m_flux(m_sides * m_nb, 0.0) {
     m_sol.irradiance = m_dh;
     m_sol.exitance.assign(m_sides * m_nb, 0.0);
@@ -38,31 +43,29 @@ class HitListIteration {
 
   // The exitance of the order whose irradiance is in dh, with what its sides emit again.
   void scatter() {
-    radiosity_detail::scatter_all(m_optics, m_dh, m_db);
-    if (m_sol.re_emission.empty()) return;
-    for (std::size_t s = 0; s < m_sides; ++s)
-      for (std::size_t k = 0; k < m_nb; ++k) m_db[s * m_nb + k] *= m_sol.re_emission[s];
+    for_own_patches([&](std::size_t i, double*) {
+      m_optics.scatter(i, m_dh.data(), m_db.data());
+      if (m_sol.re_emission.empty()) return;
+      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
+        for (std::size_t k = 0; k < m_nb; ++k) m_db[s * m_nb + k] *= m_sol.re_emission[s];
+    });
   }
 
   // Adds the order's exitance to the solution; true when its relative size is below the tolerance in every
   // band (the residuals are the solution's).
   bool add_order(double tolerance) {
-    const auto order = parallel_sum_chunks(m_sides, m_nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
-      for (std::size_t s = b; s < en; ++s) {
-        const double a = m_area[s / 2];
+    const auto sums = sum_own_patches(2 * m_nb, [&](std::size_t i, double* out) {
+      const double a = m_area[i];
+      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
         for (std::size_t k = 0; k < m_nb; ++k) {
           m_sol.exitance[s * m_nb + k] += m_db[s * m_nb + k];
           out[k] += a * m_db[s * m_nb + k];
+          out[m_nb + k] += a * m_sol.exitance[s * m_nb + k];
         }
-      }
-    });
-    const auto total = parallel_sum_chunks(m_sides, m_nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
-      for (std::size_t s = b; s < en; ++s)
-        for (std::size_t k = 0; k < m_nb; ++k) out[k] += m_area[s / 2] * m_sol.exitance[s * m_nb + k];
     });
     bool done = true;
     for (std::size_t k = 0; k < m_nb; ++k) {
-      m_residual[k] = total[k] > 0 ? order[k] / total[k] : 0.0;
+      m_residual[k] = sums[m_nb + k] > 0 ? sums[k] / sums[m_nb + k] : 0.0;
       done = done && m_residual[k] < tolerance;
     }
     return done;
@@ -72,17 +75,13 @@ class HitListIteration {
   // they reached (the next order's irradiance).
   void propagate() {
     // Each ray of side s carries db_s A_s / K_s.
-    parallel_for_chunks(m_sides, 8192, [&](std::size_t b, std::size_t en, std::size_t) {
-      for (std::size_t s = b; s < en; ++s) {
+    const auto escaped = sum_own_patches(2 * m_nb, [&](std::size_t i, double* out) {
+      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s) {
         const std::uint32_t k_rays = m_ff.rays(std::uint32_t(s));
-        const double w = k_rays ? m_area[s / 2] / k_rays : 0.0;
-        for (std::size_t k = 0; k < m_nb; ++k) m_flux[s * m_nb + k] = w * m_db[s * m_nb + k];
-      }
-    });
-    const auto escaped = parallel_sum_chunks(m_sides, 2 * m_nb, 8192, [&](std::size_t b, std::size_t en, double* out) {
-      for (std::size_t s = b; s < en; ++s) {
+        const double w = k_rays ? m_area[i] / k_rays : 0.0;
         const double sky = m_ff.sky_hits(std::uint32_t(s)), lost = m_ff.lost_hits(std::uint32_t(s));
         for (std::size_t k = 0; k < m_nb; ++k) {
+          m_flux[s * m_nb + k] = w * m_db[s * m_nb + k];
           out[k] += sky * m_flux[s * m_nb + k];
           out[m_nb + k] += lost * m_flux[s * m_nb + k];
         }
@@ -92,48 +91,86 @@ class HitListIteration {
       m_sol.energy.reflected[k] += escaped[k];
       m_sol.energy.lost[k] += escaped[m_nb + k];
     }
+    m_received += m_part.share(std::span<double>(m_flux), 2 * m_nb);
     gather();
   }
 
   // The flux the current order's exitance sends out of its sides (the returns stay), W per band.
-  std::vector<double> leaving() const {
-    std::vector<double> out(m_nb, 0.0);
-    for (std::size_t s = 0; s < m_sides; ++s) {
-      const double a = m_area[s / 2] / (m_sol.re_emission.empty() ? 1.0 : m_sol.re_emission[s]);
-      for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[s * m_nb + k];
-    }
-    return out;
+  std::vector<double> leaving() {
+    return sum_own_patches(m_nb, [&](std::size_t i, double* out) {
+      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s) {
+        const double a = m_area[i] / (m_sol.re_emission.empty() ? 1.0 : m_sol.re_emission[s]);
+        for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[s * m_nb + k];
+      }
+    });
+  }
+
+  // Every rank's exitance and irradiance on every rank.
+  void share_solution() {
+    m_received += m_part.share(std::span<double>(m_sol.exitance), 2 * m_nb);
+    m_received += m_part.share(std::span<double>(m_sol.irradiance), 2 * m_nb);
   }
 
   std::vector<double>& residual() { return m_residual; }
+  // Bytes this rank received from the others.
+  std::uint64_t received_bytes() const { return m_received; }
 
  private:
-  // Every receiving side sums the flux of the rays that reached it.
+  // fn(patch, partial) for this rank's patches, in parallel over chunks of the spatial order.
+  template <typename Fn>
+  void for_own_patches(Fn&& fn) {
+    parallel_for_chunks(m_part.last_chunk() - m_part.first_chunk(), 8, [&](std::size_t b, std::size_t e, std::size_t) {
+      for (std::size_t c = m_part.first_chunk() + b; c < m_part.first_chunk() + e; ++c) chunk(c, fn, nullptr);
+    });
+  }
+  // The sums of fn's `width` partials over this rank's patches, each chunk's added in chunk order over all
+  // ranks: the same doubles on every rank, for any number of ranks and threads.
+  template <typename Fn>
+  std::vector<double> sum_own_patches(std::size_t width, Fn&& fn) {
+    std::vector<double> partials(m_part.blocks().chunks() * width, 0.0);
+    parallel_for_chunks(m_part.last_chunk() - m_part.first_chunk(), 8, [&](std::size_t b, std::size_t e, std::size_t) {
+      for (std::size_t c = m_part.first_chunk() + b; c < m_part.first_chunk() + e; ++c) chunk(c, fn, &partials[c * width]);
+    });
+    return ranks().ordered_sum(partials, m_part.blocks(), width);
+  }
+  template <typename Fn>
+  void chunk(std::size_t c, Fn& fn, double* partial) {
+    const std::size_t n = m_part.blocks().chunk();
+    const std::size_t end = std::min(m_part.patch_count(), (c + 1) * n);
+    for (std::size_t at = c * n; at < end; ++at) fn(std::size_t(m_part.patch_at(at)), partial);
+  }
+
+  // Every receiving side of this rank sums the flux of the rays that reached it.
   void gather() {
-    parallel_for_chunks(m_sides, 1024, [&](std::size_t b, std::size_t en, std::size_t) {
+    parallel_for_chunks(m_part.last_chunk() - m_part.first_chunk(), 8, [&](std::size_t b, std::size_t e, std::size_t) {
       std::vector<double> acc(m_nb);
-      for (std::size_t s = b; s < en; ++s) {
-        std::fill(acc.begin(), acc.end(), 0.0);
-        for (std::uint32_t src : m_ff.incoming(std::uint32_t(s))) {
-          const double* f = &m_flux[std::size_t(src) * m_nb];
-          for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
+      const auto receive = [&](std::size_t i, double*) {
+        for (std::size_t s = 2 * i; s < 2 * i + 2; ++s) {
+          std::fill(acc.begin(), acc.end(), 0.0);
+          for (std::uint32_t src : m_ff.incoming(std::uint32_t(s))) {
+            const double* f = &m_flux[std::size_t(src) * m_nb];
+            for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
+          }
+          const double inv_a = 1.0 / m_area[i];
+          for (std::size_t k = 0; k < m_nb; ++k) {
+            m_dh[s * m_nb + k] = acc[k] * inv_a;
+            m_sol.irradiance[s * m_nb + k] += m_dh[s * m_nb + k];
+          }
         }
-        const double inv_a = 1.0 / m_area[s / 2];
-        for (std::size_t k = 0; k < m_nb; ++k) {
-          m_dh[s * m_nb + k] = acc[k] * inv_a;
-          m_sol.irradiance[s * m_nb + k] += m_dh[s * m_nb + k];
-        }
-      }
+      };
+      for (std::size_t c = m_part.first_chunk() + b; c < m_part.first_chunk() + e; ++c) chunk(c, receive, nullptr);
     });
   }
 
   const FormFactors& m_ff;
   const PatchOptics& m_optics;
   const std::vector<double>& m_area;
+  const PatchPartition& m_part;
   RadiativeSolution& m_sol;
   std::size_t m_sides, m_nb;
   std::vector<double> m_dh, m_db, m_flux;
   std::vector<double> m_residual = std::vector<double>(m_nb, 1.0);
+  std::uint64_t m_received = 0;
 };
 
 }  // namespace
@@ -152,14 +189,17 @@ RadiositySolver::~RadiositySolver() = default;
 
 RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<const ViewDirection>) {
   radiosity_detail::check_solvable(scene);
-  const std::size_t n = scene.geometry().patch_count();
 
   // Geometry-only work, done once per geometry (and per sun position).
   const std::vector<std::uint8_t> emits = radiosity_detail::emitting_sides(scene);
-  if (m_cache->needs_form_factors(scene, emits)) {
+  const PatchPartition& part = m_cache->partition(scene);
+  if (m_cache->needs_form_factors(scene, emits) || m_ff_parts != part.parts()) {
     const auto t0 = Clock::now();
-    Progress progress("form factors", std::uint64_t(2 * n) * std::min(65535, stratified_count(m_options.form_factors.rays_per_side)), "rays");
-    m_ff = std::make_unique<FormFactors>(FormFactors::build(scene, m_options.form_factors, emits, &progress));
+    Progress progress("form factors",
+                      std::uint64_t(2 * part.own_patches()) * std::min(65535, stratified_count(m_options.form_factors.rays_per_side)),
+                      "rays");
+    m_ff = std::make_unique<FormFactors>(FormFactors::build(scene, m_options.form_factors, emits, &progress, &part));
+    m_ff_parts = part.parts();
     m_seconds_ff = seconds_since(t0);
   }
   const DirectSun& sun = m_cache->direct_sun(scene, m_options);
@@ -181,7 +221,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   rep.seconds_sun = m_cache->seconds_sun();
 
   const std::vector<double> area = radiosity_detail::patch_areas(scene.geometry());
-  HitListIteration orders(ff, optics, area, sol, std::move(h0));
+  HitListIteration orders(ff, optics, area, part, sol, std::move(h0));
   // first_exitance stays the first emission (the BRF sensor's single scattering at a point); what the
   // returns add to it is counted with the multiple scattering.
   Progress progress("radiosity", 0, "orders");
@@ -202,6 +242,10 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   if (!rep.converged) orders.scatter();
   sol.energy.unconverged = orders.leaving();
   rep.residual = orders.residual();
+  orders.share_solution();
+  rep.ranks = part.parts();
+  rep.exchanged_bytes_form_factors = ff.exchanged_bytes();
+  rep.exchanged_bytes_iteration = orders.received_bytes();
   radiosity_detail::end_solution(scene, optics, sol);
   rep.seconds_iteration = seconds_since(t0);
   return sol;

@@ -57,6 +57,7 @@ class RadiositySolver final : public Solver {
   std::unique_ptr<radiosity_detail::GeometryCache> m_cache;
   std::unique_ptr<FormFactors> m_ff;
   double m_seconds_ff = 0;
+  int m_ff_parts = 0;  // the ranks the form factors were built over
 };
 
 }  // namespace sylva

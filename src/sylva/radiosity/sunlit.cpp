@@ -8,10 +8,12 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/radiosity/form_factors.hpp>
+#include <sylva/radiosity/partition.hpp>
 
 namespace sylva {
 
-DirectSun compute_direct_sun(const RadiativeScene& world, int samples, std::uint64_t seed, Progress* progress) {
+DirectSun compute_direct_sun(const RadiativeScene& world, int samples, std::uint64_t seed, Progress* progress,
+                             const PatchPartition* partition) {
   const Scene& scene = world.geometry();
   const RayCaster& caster = world.caster();
   const Vec3 sun = world.light().sun_direction();
@@ -26,8 +28,12 @@ DirectSun compute_direct_sun(const RadiativeScene& world, int samples, std::uint
   const int nx = grid.first, ny = grid.second;
   const int m = nx * ny;
   std::atomic<std::uint64_t> cast{0};
-  const std::vector<PatchId> order = spatial_patch_order(scene);  // patches near each other in turn
-  parallel_for_chunks(n, 128, [&](std::size_t begin, std::size_t end, std::size_t) {
+  // Patches near each other in turn; over several ranks, this rank's.
+  const std::vector<PatchId> own_order = partition ? std::vector<PatchId>() : spatial_patch_order(scene);
+  const std::span<const PatchId> order = partition ? partition->order() : std::span<const PatchId>(own_order);
+  const std::size_t first = partition ? partition->begin() : 0, last = partition ? partition->end() : n;
+  parallel_for_chunks(last - first, 128, [&](std::size_t b, std::size_t e, std::size_t) {
+    const std::size_t begin = first + b, end = first + e;
     std::vector<Point2> pts(m);
     std::vector<SurfacePoint> points(m);
     for (std::size_t k = begin; k < end; ++k) {
@@ -61,6 +67,12 @@ DirectSun compute_direct_sun(const RadiativeScene& world, int samples, std::uint
     if (progress) progress->add(std::uint64_t(end - begin) * m);
   });
   d.rays = cast;
+  if (partition && partition->distributed()) {
+    partition->share(std::span<float>(d.sunlit), 1);
+    partition->share(std::span<double>(d.cos_front), 1);
+    partition->share(std::span<double>(d.cos_back), 1);
+    ranks().sum_exact(std::span<std::uint64_t>(&d.rays, 1));
+  }
   return d;
 }
 

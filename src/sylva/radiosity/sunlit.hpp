@@ -20,7 +20,12 @@ struct DirectSun {
   std::uint64_t rays = 0;        // shadow rays cast
 };
 
-// For the scene's sun, through its caster. samples: shadow rays per patch (stratified), >= 1.
-DirectSun compute_direct_sun(const RadiativeScene& scene, int samples, std::uint64_t seed, Progress* progress = nullptr);
+class PatchPartition;
+
+// For the scene's sun, through its caster. samples: shadow rays per patch (stratified), >= 1. With a
+// partition over several ranks, a collective call: each rank casts its own patches' rays and every rank
+// returns all patches' values (the same as on one rank).
+DirectSun compute_direct_sun(const RadiativeScene& scene, int samples, std::uint64_t seed, Progress* progress = nullptr,
+                             const PatchPartition* partition = nullptr);
 
 }  // namespace sylva

@@ -11,5 +11,5 @@ scene:
   random_leaves: {count: 2, shape: disc, size: 0.1, layer: [0.3, 0.6], seed: 1}
   ground: {facet: 1.0}
 sun: {zenith: 30, azimuth: 180}
-radiosity: {rays_per_side: 4, sun_samples: 4, element_size: off}
+radiosity: {rays_per_side: 16, sun_samples: 1024, element_size: off}
 sensor: {views: [{zenith: 0, azimuth: 0}], rays: 64, batches: 2}

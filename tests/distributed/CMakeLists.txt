@@ -4,7 +4,7 @@
 if(NOT SYLVA_WITH_MPI)
   return()
 endif()
-find_program(SYLVA_MPIRUN NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+find_program(SYLVA_MPIRUN NAMES mpirun)  # OpenMPI's (Debian: openmpi-bin); mpi_test.py skips another
 if(NOT SYLVA_MPIRUN)
   message(STATUS "sylva: no mpirun found: tests/distributed not registered (Debian: openmpi-bin)")
   return()

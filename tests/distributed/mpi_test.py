@@ -11,7 +11,7 @@ session of its own so that a hang can be ended whole, and checks that no process
   sigint EXPERIMENT                            SIGINT to mpirun in the middle of a 2-rank run
   bad-input EXPERIMENT                         an input error on 2 ranks: exit code 1, rank 0's one message
 
-Exit code 0 when the case passes, 1 when it fails, 77 (CTest's SKIP_RETURN_CODE) without mpirun.
+Exit code 0 when the case passes, 1 when it fails, 77 (CTest's SKIP_RETURN_CODE) without OpenMPI's mpirun.
 The standard library only (the tests use /usr/bin/python3).
 """
 
@@ -373,6 +373,14 @@ def main():
         log(f"SKIP: no mpirun ('{args.mpirun}' not found): sylva under MPI not tested")
         return SKIP
     args.mpirun = mpirun
+    # The options above (--oversubscribe, --mca btl self,vader, the run-as-root variables) are OpenMPI's.
+    try:
+        version = subprocess.run([mpirun, "--version"], capture_output=True, text=True, timeout=30).stdout
+    except (OSError, subprocess.TimeoutExpired) as e:
+        version = str(e)
+    if "Open MPI" not in version:
+        log(f"SKIP: {mpirun} is not OpenMPI's mpirun (its --version: {version.strip()[:200]!r})")
+        return SKIP
     signal.signal(signal.SIGTERM, on_signal)
     signal.signal(signal.SIGINT, on_signal)
     try:

@@ -1,10 +1,12 @@
 #include <sylva/sensors/brf.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include <sylva/core/angles.hpp>
+#include <sylva/core/distributed.hpp>
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/sampling.hpp>
@@ -22,6 +24,38 @@ struct Accum {
   Accum(std::size_t nb, std::size_t replicates)
       : total(nb), single_canopy(nb), single_ground(nb), multiple(nb), replicate_multiple(replicates * nb) {}
 };
+
+// An Accum as a fixed-width block of doubles, to bring every rank's batches to every rank: the four sums
+// per band, the replicates' sums, the five counts of what the rays saw, and the ray count (the counts are
+// integers below 2^53, exact as doubles).
+std::size_t accum_width(std::size_t nb, std::size_t replicates) { return (4 + replicates) * nb + 6; }
+
+void pack(const Accum& a, double* out) {
+  for (const std::vector<double>* v : {&a.total, &a.single_canopy, &a.single_ground, &a.multiple, &a.replicate_multiple})
+    out = std::copy(v->begin(), v->end(), out);
+  for (double x : {a.seen.sunlit_leaf, a.seen.shaded_leaf, a.seen.sunlit_soil, a.seen.shaded_soil, a.seen.other}) *out++ = x;
+  *out = double(a.rays);
+}
+
+void unpack(const double* in, Accum& a) {
+  for (std::vector<double>* v : {&a.total, &a.single_canopy, &a.single_ground, &a.multiple, &a.replicate_multiple}) {
+    std::copy(in, in + v->size(), v->begin());
+    in += v->size();
+  }
+  for (double* x : {&a.seen.sunlit_leaf, &a.seen.shaded_leaf, &a.seen.sunlit_soil, &a.seen.shaded_soil, &a.seen.other}) *x = *in++;
+  a.rays = int(*in);
+}
+
+// Every task's Accum on every rank, after each rank filled those of its block.
+void share_accums(std::vector<Accum>& acc, const Blocks& blocks, std::size_t nb, std::size_t replicates) {
+  const Ranks& r = ranks();
+  if (!r.distributed()) return;
+  const std::size_t width = accum_width(nb, replicates);
+  std::vector<double> flat(acc.size() * width, 0.0);
+  for (std::size_t task = blocks.begin(r.rank()); task < blocks.end(r.rank()); ++task) pack(acc[task], &flat[task * width]);
+  r.share_blocks(std::span<double>(flat), blocks, width);
+  for (std::size_t task = 0; task < acc.size(); ++task) unpack(&flat[task * width], acc[task]);
+}
 
 // The ray toward a stratified point u of the view's footprint.
 Ray view_ray(const BrfSensorOptions& o, const Tile& tile, double z_top, const Vec3& v, const Frame& vf, const Point2& u) {
@@ -127,13 +161,17 @@ std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSol
   const int nx = grid.first, ny = grid.second;
   const std::size_t tasks = views.size() * std::size_t(o.batches);
   std::vector<Accum> acc(tasks, Accum(nb, replicates.size()));
+  // This rank's tasks: a block of consecutive (view, batch) pairs, each with its own stream, so that the
+  // result does not depend on the number of ranks.
+  const Blocks blocks(tasks, 1, ranks().size());
+  const std::size_t first = blocks.begin(ranks().rank()), mine = blocks.end(ranks().rank()) - first;
 
-  // The rays cast: whole stratification grids per batch, which may exceed rays_per_view.
-  Progress progress("BRF", std::uint64_t(tasks) * std::uint64_t(nx) * std::uint64_t(ny), "rays");
-  parallel_for_chunks(tasks, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
+  // The rays this rank casts: whole stratification grids per batch, which may exceed rays_per_view.
+  Progress progress("BRF", std::uint64_t(mine) * std::uint64_t(nx) * std::uint64_t(ny), "rays");
+  parallel_for_chunks(mine, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(std::size_t(nx) * ny);
     std::vector<double> single(nb), multiple(nb), replicate_multiple(nb * replicates.size());
-    for (std::size_t task = begin; task < end; ++task) {
+    for (std::size_t task = first + begin; task < first + end; ++task) {
       const Vec3 v = views[task / o.batches].direction();
       const Frame vf = Frame::from_normal(v);
       Rng rng = Rng::for_task(o.seed ^ 0x62726673656e73ULL, task);
@@ -147,6 +185,8 @@ std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSol
     }
     progress.add(std::uint64_t(end - begin) * pts.size());
   });
+  progress.finish();  // this rank's rays, before it waits for the others
+  share_accums(acc, blocks, nb, replicates.size());
 
   std::vector<BrfView> out;
   for (std::size_t vi = 0; vi < views.size(); ++vi)

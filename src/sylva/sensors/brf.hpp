@@ -11,6 +11,10 @@
 // the solution's exitances and the sky), or the patch side's B - B1 (B1 its first-order direct part). chi is the reflectance of side s when
 // the sun lights side s, else the transmittance of light arriving on the other side.
 // Components whose optics are one-sided (the ground) count as ground (soil), all others as canopy.
+//
+// The work is (view, batch) tasks, each with its own random stream; over several ranks
+// (core/distributed.hpp) each rank traces a block of consecutive tasks and every rank then holds every
+// task's sums, so every rank returns the whole result, the same bits for any number of ranks.
 
 #include <cstdint>
 #include <span>
@@ -43,7 +47,8 @@ struct BrfSensorOptions {
   void validate() const;
 };
 
-// The BRF toward each view, from the radiance field of `solution` (any solver's). Shows progress.
+// The BRF toward each view, from the radiance field of `solution` (any solver's). Shows progress (of
+// this rank's rays). Collective over the active ranks.
 // With `replicates` (independent solutions whose mean `solution` is), every band also carries each
 // replicate's multiple scattering along the same rays (BrfBand::replicate_multiple).
 std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSolution& solution,

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <sylva/core/distributed.hpp>
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
@@ -22,8 +23,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Per-side tallies are summed by all batches at once, in fixed point: integer addition is associative, so
-// the totals do not depend on the order in which threads add to them. One photon's source weight (about
-// 1) is 2^28 units: 4e-9 resolution, and room for 3e10 photons' weight on a single patch side.
+// the totals do not depend on the order in which threads (or ranks) add to them. One photon's source
+// weight (about 1) is 2^28 units: 4e-9 resolution, and room for 3e10 photons' weight on a single patch side.
 constexpr double fixed_scale = 268435456.0;  // 2^28
 
 void add_fixed(std::vector<std::int64_t>& v, std::size_t i, double x) {
@@ -95,7 +96,8 @@ class Tracing {
       : m_scene(scene), m_geometry(scene.geometry()), m_caster(scene.caster()), m_views(views), m_o(o),
         m_nb(scene.bands().size()), m_nv(views.size()), m_nc(m_geometry.components().size()),
         m_g(std::size_t(o.photons_per_batch)), m_batches(std::size_t(o.batches())), m_layout{m_nb, m_nv, m_nc},
-        m_sources(m_g, scene.light().diffuse_fraction), m_sun(scene.light().sun_direction()),
+        m_blocks(m_batches, 1, ranks().size()), m_sources(m_g, scene.light().diffuse_fraction),
+        m_sun(scene.light().sun_direction()),
         m_z_top(m_geometry.bounds().hi.z + 1.0), m_tally(m_batches * m_layout.size(), 0.0), m_counts(m_batches),
         m_side_flux(2 * m_geometry.patch_count() * m_nb, 0), m_side_sun(2 * m_geometry.patch_count(), 0) {
     m_optics.resize(scene.optics_slots());
@@ -115,13 +117,23 @@ class Tracing {
     m_base_seed = mix64(o.seed ^ 0x70686f746f6e73ULL) ^ mix64(o.stream + 0x5851f42d4c957f2dULL);
   }
 
+  // Photons this rank traces: a block of whole batches.
+  std::uint64_t photons_here() const {
+    const int r = ranks().rank();
+    return std::uint64_t(m_blocks.end(r) - m_blocks.begin(r)) * m_g;
+  }
+
+  // Traces this rank's batches, then brings every rank's batches to every rank.
   void trace(Progress& progress) {
-    parallel_for_chunks(m_batches, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
-      for (std::size_t batch = begin; batch < end; ++batch) {
+    const std::size_t first = m_blocks.begin(ranks().rank());
+    parallel_for_chunks(m_blocks.end(ranks().rank()) - first, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for (std::size_t batch = first + begin; batch < first + end; ++batch) {
         trace_batch(batch);
         progress.add(m_g);
       }
     });
+    progress.finish();  // this rank's photons, before it waits for the others
+    share();
   }
 
   RadiativeSolution solution() const;
@@ -144,6 +156,7 @@ class Tracing {
   void estimate_return(const Path& p, double* t, BatchCounts& cnt) const;
   Ray source_ray(bool from_sun, const Point2& pos, const Point2& dir) const;
 
+  void share();
   RadiativeSolution budget_and_brf() const;
   void per_side(RadiativeSolution& sol) const;
   MeanError of_batches(const std::function<double(const double*)>& value) const {
@@ -157,6 +170,7 @@ class Tracing {
   const PhotonOptions& m_o;
   std::size_t m_nb, m_nv, m_nc, m_g, m_batches;
   Layout m_layout;
+  Blocks m_blocks;  // the batches of each rank
   Sources m_sources;
   Vec3 m_sun;
   double m_z_top;
@@ -168,6 +182,17 @@ class Tracing {
   std::vector<BatchCounts> m_counts;
   std::vector<std::int64_t> m_side_flux, m_side_sun;  // per side and band; per side (the sun's first arrivals)
 };
+
+void Tracing::share() {
+  const Ranks& r = ranks();
+  if (!r.distributed()) return;
+  // The batches' tallies and counts are copied; the per-side fixed-point tallies are integer sums,
+  // associative, so they are the same bits as one process's.
+  r.share_blocks(std::span<double>(m_tally), m_blocks, m_layout.size());
+  r.share_blocks(std::span<BatchCounts>(m_counts), m_blocks, 1);
+  r.sum_exact(std::span<std::int64_t>(m_side_flux));
+  r.sum_exact(std::span<std::int64_t>(m_side_sun));
+}
 
 Ray Tracing::source_ray(bool from_sun, const Point2& pos, const Point2& dir) const {
   const Tile& tile = m_geometry.tile();
@@ -438,7 +463,7 @@ RadiativeSolution trace_photons(const RadiativeScene& scene, std::span<const Vie
   o.validate();
   Tracing tracing(scene, views, o);
   {
-    Progress progress("photons", o.traced(), "photons");
+    Progress progress("photons", tracing.photons_here(), "photons");
     tracing.trace(progress);
   }
   RadiativeSolution sol = tracing.solution();

@@ -32,7 +32,10 @@
 //
 // Standard errors: photons are traced in batches of `photons_per_batch`, each a complete, independent
 // estimate with its own random stream Rng::for_task(seed, batch); the error is the spread of the batch
-// means. Batches are the parallel tasks, so results do not depend on the number of threads.
+// means. Batches are the parallel tasks, so results do not depend on the number of threads. Over several
+// ranks (core/distributed.hpp) each rank traces a block of consecutive batches; the batches' tallies are
+// then shared and the per-side fixed-point tallies summed exactly, so every rank holds the whole solution,
+// the same bits for any number of ranks.
 
 #include <cstdint>
 #include <span>
@@ -57,8 +60,9 @@ struct PhotonOptions {
 // Traces the photons and evaluates the local estimates toward `views` (may be empty: energy only); the
 // solution's brf_estimates hold them, with standard errors; its energy budget has standard errors too
 // (budget terms as the radiosity solver's, each a Monte Carlo estimate, so closure() is zero within its
-// noise only: the roulette conserves energy on average). Shows progress. Throws InputError on invalid
-// options or a scene without patches or bands.
+// noise only: the roulette conserves energy on average). Shows progress (of this rank's photons).
+// Collective over the active ranks. Throws InputError on invalid options or a scene without patches or
+// bands.
 RadiativeSolution trace_photons(const RadiativeScene& scene, std::span<const ViewDirection> views,
                                 const PhotonOptions& options);
 

@@ -7,6 +7,9 @@
 // Every combination runs (the first key varies slowest). What does not change is reused: the scene and its
 // form factors when only the sun, sky, sensor or optics change; the sunlit fractions when only optics change.
 // One brf.csv gathers all runs, with a leading column per swept key; energy.csv likewise.
+// Over several ranks (core/distributed.hpp) each rank runs a block of consecutive combinations on its own
+// (what they share is reused within the block), and rank 0 gathers their rows in combination order and
+// alone writes the folder: the same tables as one process's.
 
 #include <filesystem>
 #include <string>
@@ -25,11 +28,12 @@ struct SweepAxis {
 std::vector<SweepAxis> read_sweep(const std::filesystem::path& file);
 
 struct SweepResult {
-  std::size_t runs = 0, scenes_built = 0;
+  std::size_t runs = 0, scenes_built = 0;  // scenes built: summed over the ranks
   double seconds_total = 0;
   std::vector<std::filesystem::path> files;
 };
 
+// Collective over the active ranks; rank 0's result lists the files written (the others' none).
 SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& options);
 
 }  // namespace sylva

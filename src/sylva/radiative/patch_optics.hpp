@@ -4,6 +4,7 @@
 // side = 2 * patch + (0 front, 1 back). W/m^2.
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include <sylva/radiative/radiative_scene.hpp>
@@ -16,6 +17,8 @@ struct PatchOptics {
   std::vector<double> rf, tf, rb, tb;
 
   explicit PatchOptics(const RadiativeScene& scene);
+  // The optics of `patches` only, entry i for patches[i].
+  PatchOptics(const RadiativeScene& scene, std::span<const PatchId> patches);
 
   // B of patch i from its two sides' H: B_front = rf H_front + tb H_back, B_back = rb H_back + tf H_front
   // (reflection returns light to the side it arrived on, transmission passes it to the other side).

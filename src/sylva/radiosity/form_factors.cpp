@@ -142,39 +142,39 @@ class SideEmitter {
   std::vector<SurfacePoint> m_points;
 };
 
-// Per-receiver lists of the sources of `targets` (K per side; sides without rays skipped): a counting
-// sort, sources in increasing order, the lists in slot order (slot_of(side): 2 * position + side bit). The
-// slots are split into ranges, one task each: every task reads all the targets (a stream) and counts and
-// places only its own receivers' rays (the random writes), so the result does not depend on the threads.
-void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k,
-                    const std::vector<std::uint32_t>& position, std::vector<std::uint64_t>& offsets,
-                    std::vector<std::uint32_t>& sources) {
-  const std::size_t sides = rays.size();
-  offsets.assign(sides + 1, 0);
-  const std::size_t parts = std::min<std::size_t>(sides, std::size_t(std::max(1, thread_count())));
+// Per-receiver lists of the sources of `targets` (K per slot; slots without rays skipped), both as slots:
+// a counting sort, sources in increasing order. The receivers are split into ranges, one task each: every
+// task reads all the targets (a stream) and counts and places only its own receivers' rays (the random
+// writes), so the result does not depend on the threads. slot_of maps a target side to its slot.
+template <typename SlotOf>
+void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
+                    std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
+  const std::size_t slots = rays.size();
+  offsets.assign(slots + 1, 0);
+  const std::size_t parts = std::min<std::size_t>(slots, std::size_t(std::max(1, thread_count())));
   const auto range = [&](std::size_t part) {
-    return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(sides * part / parts), std::uint32_t(sides * (part + 1) / parts));
+    return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(slots * part / parts), std::uint32_t(slots * (part + 1) / parts));
   };
-  // op(slot, s) for every ray of side s that reached the side in `slot`, each task over its range of slots.
+  // op(t, s) for every ray of slot s that reached slot t, each task over its range of receivers.
   const auto for_each_ray = [&](const auto& op) {
     parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
       for (std::size_t part = begin; part < end; ++part) {
         const auto [lo, hi] = range(part);
-        for (std::size_t s = 0; s < sides; ++s) {
+        for (std::size_t s = 0; s < slots; ++s) {
           if (!rays[s]) continue;
           for (int r = 0; r < k; ++r) {
-            const std::uint32_t t = targets[s * k + r];
-            if (t >= to_itself) continue;
-            const std::uint32_t slot = 2 * position[t / 2] + (t & 1u);
-            if (slot >= lo && slot < hi) op(slot, s);
+            const std::uint32_t side = targets[s * k + r];
+            if (side >= to_itself) continue;
+            const std::uint32_t t = slot_of(side);
+            if (t >= lo && t < hi) op(t, s);
           }
         }
       }
     });
   };
   for_each_ray([&](std::uint32_t t, std::size_t) { ++offsets[t + 1]; });
-  for (std::size_t s = 0; s < sides; ++s) offsets[s + 1] += offsets[s];
-  sources.resize(offsets[sides]);
+  for (std::size_t s = 0; s < slots; ++s) offsets[s + 1] += offsets[s];
+  sources.resize(offsets[slots]);
   std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
   for_each_ray([&](std::uint32_t t, std::size_t s) { sources[fill[t]++] = std::uint32_t(s); });
 }
@@ -183,13 +183,14 @@ void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector
 
 namespace {
 
-// The per-side counts of a build, indexed by side.
+// The per-slot counts of a build.
 struct CountArrays {
   std::vector<std::uint16_t>&rays, &sky, &lost, &returned;
 };
 
-// Casts the rays of both sides of the patches at positions [begin, end) of `order` (the sides that emit),
-// side s's K targets to target_of(s, position - begin), its counts into `counts`. Returns the buried draws.
+// Casts the rays of both sides of the patches at positions [begin, end) of `order` (the sides that emit):
+// the side in slot t (2 * position + side bit) writes its K targets to target_of(t - 2 * begin) and its
+// counts into `counts` at t. Returns the buried draws.
 template <typename TargetOf>
 std::uint64_t cast_sides(const RadiativeScene& world, const FormFactorOptions& options, std::span<const std::uint8_t> emits,
                          std::span<const PatchId> order, std::size_t begin, std::size_t end, TargetOf&& target_of,
@@ -204,14 +205,13 @@ std::uint64_t cast_sides(const RadiativeScene& world, const FormFactorOptions& o
     SideEmitter emitter(world, grid, tries);
     std::uint64_t buried = 0;
     for (std::size_t i = b; i < e; ++i) {
-      const std::size_t local = i / 2;
-      const std::size_t s = 2 * std::size_t(order[begin + local]) + (i & 1u);
+      const std::size_t s = 2 * std::size_t(order[begin + i / 2]) + (i & 1u), t = 2 * begin + i;
       if (!emits[s]) continue;
-      const SideCounts n = emitter.emit(s, options.seed, target_of(s, local));
-      counts.rays[s] = std::uint16_t(n.attempts);
-      counts.sky[s] = std::uint16_t(n.sky);
-      counts.lost[s] = std::uint16_t(n.lost);
-      counts.returned[s] = std::uint16_t(n.returned);
+      const SideCounts n = emitter.emit(s, options.seed, target_of(i));
+      counts.rays[t] = std::uint16_t(n.attempts);
+      counts.sky[t] = std::uint16_t(n.sky);
+      counts.lost[t] = std::uint16_t(n.lost);
+      counts.returned[t] = std::uint16_t(n.returned);
       buried += n.buried;
     }
     buried_total += buried;
@@ -220,48 +220,44 @@ std::uint64_t cast_sides(const RadiativeScene& world, const FormFactorOptions& o
   return buried_total;
 }
 
-// The rays of this rank's sides (targets, K per side, in the order of its positions) sent to the ranks that
-// own their receivers, as (receiver << 32 | source) pairs; what the others sent to this rank comes back.
+// The rays of this rank's slots (targets, K per slot, from the rank's first slot on) sent to the ranks that
+// own their receivers, as (receiver slot << 32 | source slot) pairs; what the others sent to this rank
+// comes back.
 std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& part, std::vector<std::uint32_t>& targets,
                                                           const std::vector<std::uint16_t>& rays, int k) {
   const auto for_each_ray = [&](const auto& op) {
-    for (std::size_t at = part.begin(); at < part.end(); ++at)
-      for (std::size_t bit = 0; bit < 2; ++bit) {
-        const std::size_t s = 2 * std::size_t(part.patch_at(at)) + bit, slot = 2 * (at - part.begin()) + bit;
-        if (!rays[s]) continue;
-        for (int r = 0; r < k; ++r) {
-          const std::uint32_t t = targets[slot * std::size_t(k) + std::size_t(r)];
-          if (t < to_itself) op(t, s);
-        }
+    for (std::size_t s = 2 * part.begin(); s < 2 * part.end(); ++s) {
+      if (!rays[s]) continue;
+      for (int r = 0; r < k; ++r) {
+        const std::uint32_t side = targets[(s - 2 * part.begin()) * std::size_t(k) + std::size_t(r)];
+        if (side < to_itself) op(2 * part.position_of(PatchId(side / 2)) + (side & 1u), s);
       }
+    }
   };
+  const Blocks& blocks = part.blocks();
   std::vector<std::size_t> count(std::size_t(part.parts()), 0);
-  for_each_ray([&](std::uint32_t t, std::size_t) { ++count[std::size_t(part.owner(PatchId(t / 2)))]; });
+  for_each_ray([&](std::uint32_t t, std::size_t) { ++count[std::size_t(blocks.owner(t / 2))]; });
   std::vector<std::vector<std::uint64_t>> send(std::size_t(part.parts()));
   for (std::size_t r = 0; r < send.size(); ++r) send[r].reserve(count[r]);
   for_each_ray([&](std::uint32_t t, std::size_t s) {
-    send[std::size_t(part.owner(PatchId(t / 2)))].push_back(std::uint64_t(t) << 32 | std::uint64_t(s));
+    send[std::size_t(blocks.owner(t / 2))].push_back(std::uint64_t(t) << 32 | std::uint64_t(s));
   });
   std::vector<std::uint32_t>().swap(targets);
   return ranks().exchange(send);
 }
 
-// Per-receiver lists of the received (receiver, source) pairs, in slot order, sources in increasing order
-// as on one rank.
-void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received, std::size_t sides,
+// Per-receiver lists of the received (receiver, source) slot pairs, sources in increasing order as on one
+// rank.
+void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received, std::size_t slots,
                      std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
-  const auto slot_of = [&](std::uint64_t pair) {
-    const std::uint32_t t = std::uint32_t(pair >> 32);
-    return 2 * std::size_t(part.position_of(PatchId(t / 2))) + (t & 1u);
-  };
-  offsets.assign(sides + 1, 0);
+  offsets.assign(slots + 1, 0);
   for (const auto& from : received)
-    for (std::uint64_t pair : from) ++offsets[slot_of(pair) + 1];
-  for (std::size_t s = 0; s < sides; ++s) offsets[s + 1] += offsets[s];
-  sources.resize(offsets[sides]);
+    for (std::uint64_t pair : from) ++offsets[(pair >> 32) + 1];
+  for (std::size_t s = 0; s < slots; ++s) offsets[s + 1] += offsets[s];
+  sources.resize(offsets[slots]);
   std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
   for (auto& from : received) {
-    for (std::uint64_t pair : from) sources[fill[slot_of(pair)]++] = std::uint32_t(pair);
+    for (std::uint64_t pair : from) sources[fill[pair >> 32]++] = std::uint32_t(pair);
     std::vector<std::uint64_t>().swap(from);
   }
   parallel_for_chunks(2 * part.own_patches(), 512, [&](std::size_t b, std::size_t e, std::size_t) {
@@ -293,33 +289,28 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
   ff.m_returned.assign(sides, 0);
   const CountArrays counts{ff.m_rays, ff.m_sky, ff.m_lost, ff.m_returned};
   const auto t0 = std::chrono::steady_clock::now();
-  const bool split = partition && partition->distributed();
-  std::vector<std::uint32_t> targets;
-  const std::vector<PatchId> own_order = partition ? std::vector<PatchId>() : spatial_patch_order(scene);
-  const std::span<const PatchId> in_order = partition ? partition->order() : std::span<const PatchId>(own_order);
+  if (partition) ff.m_order.assign(partition->order().begin(), partition->order().end());
+  else ff.m_order = spatial_patch_order(scene);
   ff.m_position.resize(scene.patch_count());
-  for (std::size_t at = 0; at < in_order.size(); ++at) ff.m_position[in_order[at]] = std::uint32_t(at);
-  if (!split) {
-    targets.resize(sides * std::size_t(k));
-    ff.m_buried = cast_sides(
-        world, options, emits, in_order, 0, scene.patch_count(),
-        [&](std::size_t s, std::size_t) { return targets.data() + s * std::size_t(k); }, counts, progress);
-  } else {
-    const PatchPartition& part = *partition;
-    targets.resize(2 * part.own_patches() * std::size_t(k));
-    std::uint64_t buried = cast_sides(
-        world, options, emits, part.order(), part.begin(), part.end(),
-        [&](std::size_t s, std::size_t local) { return targets.data() + (2 * local + (s & 1u)) * std::size_t(k); }, counts,
-        progress);
-    for (std::vector<std::uint16_t>* v : {&ff.m_rays, &ff.m_sky, &ff.m_lost, &ff.m_returned}) part.share(std::span<std::uint16_t>(*v), 2);
+  for (std::size_t at = 0; at < ff.m_order.size(); ++at) ff.m_position[ff.m_order[at]] = std::uint32_t(at);
+  const bool split = partition && partition->distributed();
+  const std::size_t first = split ? partition->begin() : 0, last = split ? partition->end() : scene.patch_count();
+  std::vector<std::uint32_t> targets(2 * (last - first) * std::size_t(k));
+  std::uint64_t buried = cast_sides(
+      world, options, emits, ff.m_order, first, last, [&](std::size_t local) { return targets.data() + local * std::size_t(k); },
+      counts, progress);
+  if (split) {
+    for (std::vector<std::uint16_t>* v : {&ff.m_rays, &ff.m_sky, &ff.m_lost, &ff.m_returned})
+      ranks().share_blocks(std::span<std::uint16_t>(*v), partition->blocks(), 2);
     ranks().sum_exact(std::span<std::uint64_t>(&buried, 1));
-    ff.m_buried = buried;
   }
+  ff.m_buried = buried;
   const auto t1 = std::chrono::steady_clock::now();
   ff.m_seconds_casting = std::chrono::duration<double>(t1 - t0).count();
   for (std::size_t s = 0; s < sides; ++s) ff.m_total_rays += ff.m_rays[s];
   if (!split) {
-    invert_targets(targets, ff.m_rays, k, ff.m_position, ff.m_offsets, ff.m_sources);
+    invert_targets(
+        targets, ff.m_rays, k, [&](std::uint32_t side) { return ff.slot_of(side); }, ff.m_offsets, ff.m_sources);
   } else {
     std::vector<std::vector<std::uint64_t>> received = send_to_receivers(*partition, targets, ff.m_rays, k);
     for (std::size_t r = 0; r < received.size(); ++r)
@@ -330,17 +321,24 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
   return ff;
 }
 
+std::vector<std::uint32_t> FormFactors::incoming(std::uint32_t side) const {
+  const auto in = incoming_at(slot_of(side));
+  std::vector<std::uint32_t> out(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) out[i] = side_at(in[i]);
+  return out;
+}
+
 double FormFactors::factor(std::uint32_t from, std::uint32_t to) const {
-  if (!m_rays[from]) return 0.0;
-  const auto in = incoming(to);
-  const auto range = std::equal_range(in.begin(), in.end(), from);
-  return double(range.second - range.first) / m_rays[from];
+  const std::uint32_t f = slot_of(from);
+  if (!m_rays[f]) return 0.0;
+  const auto in = incoming_at(slot_of(to));
+  const auto range = std::equal_range(in.begin(), in.end(), f);
+  return double(range.second - range.first) / m_rays[f];
 }
 
 std::size_t FormFactors::memory_bytes() const {
   return m_offsets.size() * sizeof(std::uint64_t) + m_sources.size() * sizeof(std::uint32_t) +
-         m_position.size() * sizeof(std::uint32_t) +
-         4 * m_rays.size() * sizeof(std::uint16_t);
+         (m_order.size() + m_position.size()) * sizeof(std::uint32_t) + 4 * m_rays.size() * sizeof(std::uint16_t);
 }
 
 }  // namespace sylva

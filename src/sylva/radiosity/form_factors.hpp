@@ -15,7 +15,7 @@
 // the side buried in the solid (a branch's foot in its parent, the soil under a trunk), which is no surface,
 // or passes through an open end: it is drawn again on the side and not counted (buried_rays()), so the
 // side's flux leaves through its exposed part.
-// The lists are kept inverted, per receiving side, so that a gather over them moves all bands at once
+// The lists are kept inverted, per receiving side (in the order of the patches' slots, below), so that a gather over them moves all bands at once
 // and conserves energy exactly: every ray of side i carries the same share B_i A_i / K of its flux.
 // They depend only on geometry: computed once, reused for every band, iteration and optical property.
 // Over several ranks (radiosity/partition.hpp) each rank casts the rays of the sides it owns; the rays are
@@ -54,21 +54,35 @@ class FormFactors {
                            std::span<const std::uint8_t> emits, Progress* progress = nullptr,
                            const PatchPartition* partition = nullptr);
 
+  // Everything is stored by slot: slot 2 * position + side bit, position the patch's place in the spatial
+  // (Morton) order of the partition, so that the solver reads the lists and counts in the order it works.
   std::size_t side_count() const { return m_rays.size(); }
-  std::uint32_t rays(std::uint32_t side) const { return m_rays[side]; }
-  std::uint32_t sky_hits(std::uint32_t side) const { return m_sky[side]; }
-  std::uint32_t lost_hits(std::uint32_t side) const { return m_lost[side]; }
+  std::uint32_t slot_of(std::uint32_t side) const { return 2 * m_position[side / 2] + (side & 1u); }
+  std::uint32_t side_at(std::uint32_t slot) const { return 2 * m_order[slot / 2] + (slot & 1u); }
+
+  std::uint32_t rays(std::uint32_t side) const { return m_rays[slot_of(side)]; }
+  std::uint32_t sky_hits(std::uint32_t side) const { return m_sky[slot_of(side)]; }
+  std::uint32_t lost_hits(std::uint32_t side) const { return m_lost[slot_of(side)]; }
   // Rays returned to the side they left, and their share of its K.
-  std::uint32_t returned_hits(std::uint32_t side) const { return m_returned[side]; }
+  std::uint32_t returned_hits(std::uint32_t side) const { return m_returned[slot_of(side)]; }
   double returned_fraction(std::uint32_t side) const {
-    return m_rays[side] ? double(m_returned[side]) / m_rays[side] : 0.0;
+    const std::uint32_t t = slot_of(side);
+    return m_rays[t] ? double(m_returned[t]) / m_rays[t] : 0.0;
   }
   // Cosine-weighted fraction of the side's hemisphere that sees the sky.
-  double sky_fraction(std::uint32_t side) const { return m_rays[side] ? double(m_sky[side]) / m_rays[side] : 0.0; }
-  // The sides whose rays reached `side`, one entry per ray, in increasing order. The lists are stored in
-  // the patches' spatial order (the partition's), the order in which the solver gathers them.
-  std::span<const std::uint32_t> incoming(std::uint32_t side) const {
-    const std::size_t slot = 2 * std::size_t(m_position[side / 2]) + (side & 1u);
+  double sky_fraction(std::uint32_t side) const {
+    const std::uint32_t t = slot_of(side);
+    return m_rays[t] ? double(m_sky[t]) / m_rays[t] : 0.0;
+  }
+  // The sides whose rays reached `side`, one entry per ray, in increasing order of their slots (so the rays
+  // of one source are consecutive).
+  std::vector<std::uint32_t> incoming(std::uint32_t side) const;
+
+  // By slot, for the solver: the counts, and the slots whose rays reached `slot`, in increasing order.
+  std::uint32_t rays_at(std::size_t slot) const { return m_rays[slot]; }
+  std::uint32_t sky_at(std::size_t slot) const { return m_sky[slot]; }
+  std::uint32_t lost_at(std::size_t slot) const { return m_lost[slot]; }
+  std::span<const std::uint32_t> incoming_at(std::size_t slot) const {
     return {m_sources.data() + m_offsets[slot], m_sources.data() + m_offsets[slot + 1]};
   }
   // F(from -> to) estimated from the lists.
@@ -89,10 +103,11 @@ class FormFactors {
 
  private:
   int m_k = 0;
-  std::vector<std::uint64_t> m_offsets;    // per slot 2 * position + side bit, and one past the end
-  std::vector<std::uint32_t> m_position;   // per patch, its place in the spatial order
-  std::vector<std::uint32_t> m_sources;
-  std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;
+  std::vector<std::uint32_t> m_order;      // per position, its patch
+  std::vector<std::uint32_t> m_position;   // per patch, its position
+  std::vector<std::uint64_t> m_offsets;    // per slot, and one past the end
+  std::vector<std::uint32_t> m_sources;    // source slots
+  std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;  // per slot
   std::uint64_t m_total_rays = 0, m_buried = 0, m_exchanged = 0;
   double m_seconds_casting = 0, m_seconds_inversion = 0;
 };

@@ -17,50 +17,60 @@ namespace {
 using radiosity_detail::Clock;
 using radiosity_detail::seconds_since;
 
-// The order-by-order sum over the hit lists. Per side and band: dh the irradiance an order brings, db the
-// exitance it makes, flux what each of the side's rays carries. The work is over the partition's patches
-// that this rank owns (all of them on one rank), in chunks of its spatial order; every sum over the sides is
-// taken per chunk and the chunks added in order (Ranks::ordered_sum), so the result does not depend on the
-// threads or the ranks. After each order the ranks share their sides' flux (the one exchange per order);
-// at the end, their exitance and irradiance, so that every rank holds the whole solution.
+// The order-by-order sum over the hit lists, in slot space (FormFactors: slot 2 * position + side bit, the
+// patches in the partition's spatial order). Per side and band: dh the irradiance an order brings, db the
+// exitance it makes, flux what each of the side's rays carries. A rank works on its own patches, whose
+// slots are consecutive: every loop streams through its arrays, and a receiver's sources, nearby in space,
+// are nearby in the flux array. Every sum over the sides is taken per chunk of the spatial order and the
+// chunks added in order (Ranks::ordered_sum), so the result does not depend on the threads or the ranks.
+// After each order the ranks share their sides' flux (the one exchange per order); at the end, their
+// exitance and irradiance, so that every rank holds the whole solution.
 class HitListIteration {
  public:
-  HitListIteration(const FormFactors& ff, const PatchOptics& optics, const std::vector<double>& area,
-                   const PatchPartition& part, RadiativeSolution& sol, std::vector<double> h0)
-      : m_ff(ff), m_optics(optics), m_area(area), m_part(part), m_sol(sol), m_sides(ff.side_count()), m_nb(optics.bands),
-        m_dh(std::move(h0)), m_db(m_sides * m_nb, 0.0), m_flux(m_sides * m_nb, 0.0) {
-    m_sol.irradiance = m_dh;
-    m_sol.exitance.assign(m_sides * m_nb, 0.0);
+  HitListIteration(const FormFactors& ff, const RadiativeScene& scene, const PatchPartition& part, RadiativeSolution& sol,
+                   const std::vector<double>& h0)
+      : m_ff(ff), m_part(part), m_sol(sol), m_first(part.begin()), m_n(part.own_patches()), m_nb(scene.bands().size()),
+        m_optics(scene, part.order().subspan(m_first, m_n)), m_area(m_n), m_dh(2 * m_n * m_nb), m_db(2 * m_n * m_nb, 0.0),
+        m_exitance(2 * m_n * m_nb, 0.0), m_irradiance(2 * m_n * m_nb), m_flux(2 * part.patch_count() * m_nb, 0.0) {
+    const Scene& g = scene.geometry();
+    for (std::size_t j = 0; j < m_n; ++j) m_area[j] = g.patch(part.patch_at(m_first + j)).area;
+    for (std::size_t l = 0; l < 2 * m_n; ++l)
+      std::copy_n(&h0[std::size_t(side_of(l)) * m_nb], m_nb, &m_dh[l * m_nb]);
+    m_irradiance = m_dh;
     // Rays returned to the side they left (porous crown facets) are emitted again unchanged, a share f_s
     // of every emission, so the side's exitance is what it scatters over (1 - f_s): the geometric series of
     // the returns summed at once. Only the rays that leave carry flux out.
-    for (std::size_t s = 0; s < m_sides; ++s)
+    const std::size_t sides = ff.side_count();
+    for (std::size_t s = 0; s < sides; ++s)
       if (ff.returned_hits(std::uint32_t(s)) > 0) {
-        if (m_sol.re_emission.empty()) m_sol.re_emission.assign(m_sides, 1.0);
+        if (m_sol.re_emission.empty()) m_sol.re_emission.assign(sides, 1.0);
         m_sol.re_emission[s] = 1.0 / (1.0 - ff.returned_fraction(std::uint32_t(s)));
       }
+    if (!m_sol.re_emission.empty()) {
+      m_re.resize(2 * m_n);
+      for (std::size_t l = 0; l < 2 * m_n; ++l) m_re[l] = m_sol.re_emission[side_of(l)];
+    }
   }
 
   // The exitance of the order whose irradiance is in dh, with what its sides emit again.
   void scatter() {
-    for_own_patches([&](std::size_t i, double*) {
-      m_optics.scatter(i, m_dh.data(), m_db.data());
-      if (m_sol.re_emission.empty()) return;
-      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
-        for (std::size_t k = 0; k < m_nb; ++k) m_db[s * m_nb + k] *= m_sol.re_emission[s];
+    for_own_patches(nullptr, 0, [&](std::size_t j, double*) {
+      m_optics.scatter(j, m_dh.data(), m_db.data());
+      if (m_re.empty()) return;
+      for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
+        for (std::size_t k = 0; k < m_nb; ++k) m_db[l * m_nb + k] *= m_re[l];
     });
   }
 
   // Adds the order's exitance to the solution; true when its relative size is below the tolerance in every
   // band (the residuals are the solution's).
   bool add_order(double tolerance) {
-    const auto sums = sum_own_patches(2 * m_nb, [&](std::size_t i, double* out) {
-      const double a = m_area[i];
-      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s)
+    const auto sums = sum_own_patches(2 * m_nb, [&](std::size_t j, double* out) {
+      for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
         for (std::size_t k = 0; k < m_nb; ++k) {
-          m_sol.exitance[s * m_nb + k] += m_db[s * m_nb + k];
-          out[k] += a * m_db[s * m_nb + k];
-          out[m_nb + k] += a * m_sol.exitance[s * m_nb + k];
+          m_exitance[l * m_nb + k] += m_db[l * m_nb + k];
+          out[k] += m_area[j] * m_db[l * m_nb + k];
+          out[m_nb + k] += m_area[j] * m_exitance[l * m_nb + k];
         }
     });
     bool done = true;
@@ -75,15 +85,17 @@ class HitListIteration {
   // they reached (the next order's irradiance).
   void propagate() {
     // Each ray of side s carries db_s A_s / K_s.
-    const auto escaped = sum_own_patches(2 * m_nb, [&](std::size_t i, double* out) {
-      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s) {
-        const std::uint32_t k_rays = m_ff.rays(std::uint32_t(s));
-        const double w = k_rays ? m_area[i] / k_rays : 0.0;
-        const double sky = m_ff.sky_hits(std::uint32_t(s)), lost = m_ff.lost_hits(std::uint32_t(s));
+    const auto escaped = sum_own_patches(2 * m_nb, [&](std::size_t j, double* out) {
+      for (std::size_t l = 2 * j; l < 2 * j + 2; ++l) {
+        const std::size_t slot = 2 * m_first + l;
+        const std::uint32_t k_rays = m_ff.rays_at(slot);
+        const double w = k_rays ? m_area[j] / k_rays : 0.0;
+        const double sky = m_ff.sky_at(slot), lost = m_ff.lost_at(slot);
         for (std::size_t k = 0; k < m_nb; ++k) {
-          m_flux[s * m_nb + k] = w * m_db[s * m_nb + k];
-          out[k] += sky * m_flux[s * m_nb + k];
-          out[m_nb + k] += lost * m_flux[s * m_nb + k];
+          const double f = w * m_db[l * m_nb + k];
+          m_flux[slot * m_nb + k] = f;
+          out[k] += sky * f;
+          out[m_nb + k] += lost * f;
         }
       }
     });
@@ -91,24 +103,24 @@ class HitListIteration {
       m_sol.energy.reflected[k] += escaped[k];
       m_sol.energy.lost[k] += escaped[m_nb + k];
     }
-    m_received += m_part.share(std::span<double>(m_flux), 2 * m_nb);
+    share(m_flux);
     gather();
   }
 
   // The flux the current order's exitance sends out of its sides (the returns stay), W per band.
   std::vector<double> leaving() {
-    return sum_own_patches(m_nb, [&](std::size_t i, double* out) {
-      for (std::size_t s = 2 * i; s < 2 * i + 2; ++s) {
-        const double a = m_area[i] / (m_sol.re_emission.empty() ? 1.0 : m_sol.re_emission[s]);
-        for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[s * m_nb + k];
+    return sum_own_patches(m_nb, [&](std::size_t j, double* out) {
+      for (std::size_t l = 2 * j; l < 2 * j + 2; ++l) {
+        const double a = m_area[j] / (m_re.empty() ? 1.0 : m_re[l]);
+        for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[l * m_nb + k];
       }
     });
   }
 
-  // Every rank's exitance and irradiance on every rank.
-  void share_solution() {
-    m_received += m_part.share(std::span<double>(m_sol.exitance), 2 * m_nb);
-    m_received += m_part.share(std::span<double>(m_sol.irradiance), 2 * m_nb);
+  // The solution's exitance and irradiance, per side (2 * patch + side bit), of every rank's patches.
+  void finish() {
+    m_sol.exitance = to_sides(m_exitance);
+    m_sol.irradiance = to_sides(m_irradiance);
   }
 
   std::vector<double>& residual() { return m_residual; }
@@ -116,11 +128,39 @@ class HitListIteration {
   std::uint64_t received_bytes() const { return m_received; }
 
  private:
-  // fn(patch, partial) for this rank's patches, in parallel over chunks of the spatial order.
+  std::uint32_t side_of(std::size_t local_slot) const { return m_ff.side_at(std::uint32_t(2 * m_first + local_slot)); }
+
+  // Every slot of all patches (2 * patches * bands values), this rank's filled, on every rank.
+  void share(std::vector<double>& all) {
+    if (!m_part.distributed()) return;
+    ranks().share_blocks(std::span<double>(all), m_part.blocks(), 2 * m_nb);
+    m_received += (m_part.patch_count() - m_n) * 2 * m_nb * sizeof(double);
+  }
+
+  // This rank's per-slot values as the solution's per-side array of all patches.
+  std::vector<double> to_sides(const std::vector<double>& own) {
+    std::vector<double> all(2 * m_part.patch_count() * m_nb, 0.0);
+    std::copy(own.begin(), own.end(), all.begin() + std::ptrdiff_t(2 * m_first * m_nb));
+    share(all);
+    std::vector<double> sides(all.size());
+    parallel_for_chunks(all.size() / m_nb, 4096, [&](std::size_t b, std::size_t e, std::size_t) {
+      for (std::size_t slot = b; slot < e; ++slot)
+        std::copy_n(&all[slot * m_nb], m_nb, &sides[std::size_t(m_ff.side_at(std::uint32_t(slot))) * m_nb]);
+    });
+    return sides;
+  }
+
+  // fn(j, partial) for this rank's patches (j counted from its first), in parallel over chunks of the
+  // spatial order; partial is the chunk's `width` sums (none when partials is null).
   template <typename Fn>
-  void for_own_patches(Fn&& fn) {
-    parallel_for_chunks(m_part.last_chunk() - m_part.first_chunk(), 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      for (std::size_t c = m_part.first_chunk() + b; c < m_part.first_chunk() + e; ++c) chunk(c, fn, nullptr);
+  void for_own_patches(std::vector<double>* partials, std::size_t width, Fn&& fn) {
+    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk();
+    parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
+      for (std::size_t c = first + b; c < first + e; ++c) {
+        double* partial = partials ? &(*partials)[c * width] : nullptr;
+        const std::size_t end = std::min(m_part.patch_count(), (c + 1) * chunk);
+        for (std::size_t at = c * chunk; at < end; ++at) fn(at - m_first, partial);
+      }
     });
   }
   // The sums of fn's `width` partials over this rank's patches, each chunk's added in chunk order over all
@@ -128,47 +168,41 @@ class HitListIteration {
   template <typename Fn>
   std::vector<double> sum_own_patches(std::size_t width, Fn&& fn) {
     std::vector<double> partials(m_part.blocks().chunks() * width, 0.0);
-    parallel_for_chunks(m_part.last_chunk() - m_part.first_chunk(), 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      for (std::size_t c = m_part.first_chunk() + b; c < m_part.first_chunk() + e; ++c) chunk(c, fn, &partials[c * width]);
-    });
+    for_own_patches(&partials, width, fn);
     return ranks().ordered_sum(partials, m_part.blocks(), width);
-  }
-  template <typename Fn>
-  void chunk(std::size_t c, Fn& fn, double* partial) {
-    const std::size_t n = m_part.blocks().chunk();
-    const std::size_t end = std::min(m_part.patch_count(), (c + 1) * n);
-    for (std::size_t at = c * n; at < end; ++at) fn(std::size_t(m_part.patch_at(at)), partial);
   }
 
   // Every receiving side of this rank sums the flux of the rays that reached it.
   void gather() {
-    parallel_for_chunks(m_part.last_chunk() - m_part.first_chunk(), 8, [&](std::size_t b, std::size_t e, std::size_t) {
+    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk();
+    parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
       std::vector<double> acc(m_nb);
-      const auto receive = [&](std::size_t i, double*) {
-        for (std::size_t s = 2 * i; s < 2 * i + 2; ++s) {
-          std::fill(acc.begin(), acc.end(), 0.0);
-          for (std::uint32_t src : m_ff.incoming(std::uint32_t(s))) {
-            const double* f = &m_flux[std::size_t(src) * m_nb];
-            for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
-          }
-          const double inv_a = 1.0 / m_area[i];
-          for (std::size_t k = 0; k < m_nb; ++k) {
-            m_dh[s * m_nb + k] = acc[k] * inv_a;
-            m_sol.irradiance[s * m_nb + k] += m_dh[s * m_nb + k];
-          }
+      const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
+      const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
+      for (std::size_t l = 2 * lo; l < 2 * hi; ++l) {
+        std::fill(acc.begin(), acc.end(), 0.0);
+        for (std::uint32_t src : m_ff.incoming_at(2 * m_first + l)) {
+          const double* f = &m_flux[std::size_t(src) * m_nb];
+          for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
         }
-      };
-      for (std::size_t c = m_part.first_chunk() + b; c < m_part.first_chunk() + e; ++c) chunk(c, receive, nullptr);
+        const double inv_a = 1.0 / m_area[l / 2];
+        for (std::size_t k = 0; k < m_nb; ++k) {
+          m_dh[l * m_nb + k] = acc[k] * inv_a;
+          m_irradiance[l * m_nb + k] += m_dh[l * m_nb + k];
+        }
+      }
     });
   }
 
   const FormFactors& m_ff;
-  const PatchOptics& m_optics;
-  const std::vector<double>& m_area;
   const PatchPartition& m_part;
   RadiativeSolution& m_sol;
-  std::size_t m_sides, m_nb;
-  std::vector<double> m_dh, m_db, m_flux;
+  std::size_t m_first, m_n, m_nb;  // this rank's first position and patches; bands
+  PatchOptics m_optics;            // of this rank's patches
+  std::vector<double> m_area;      // of this rank's patches
+  std::vector<double> m_re;        // per own slot, 1 / (1 - returned fraction), or empty
+  std::vector<double> m_dh, m_db, m_exitance, m_irradiance;  // per own slot and band
+  std::vector<double> m_flux;                                 // per slot of all patches and band
   std::vector<double> m_residual = std::vector<double>(m_nb, 1.0);
   std::uint64_t m_received = 0;
 };
@@ -220,8 +254,8 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   rep.seconds_form_factors = m_seconds_ff;
   rep.seconds_sun = m_cache->seconds_sun();
 
-  const std::vector<double> area = radiosity_detail::patch_areas(scene.geometry());
-  HitListIteration orders(ff, optics, area, part, sol, std::move(h0));
+  HitListIteration orders(ff, scene, part, sol, h0);
+  std::vector<double>().swap(h0);
   // first_exitance stays the first emission (the BRF sensor's single scattering at a point); what the
   // returns add to it is counted with the multiple scattering.
   Progress progress("radiosity", 0, "orders");
@@ -242,7 +276,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   if (!rep.converged) orders.scatter();
   sol.energy.unconverged = orders.leaving();
   rep.residual = orders.residual();
-  orders.share_solution();
+  orders.finish();
   rep.ranks = part.parts();
   rep.exchanged_bytes_form_factors = ff.exchanged_bytes();
   rep.exchanged_bytes_iteration = orders.received_bytes();

@@ -109,7 +109,12 @@ int main(int argc, char** argv) {
   } catch (const LimitError& e) {
     return fail(fmt::format("sylva: error: {}", e.what()), 4, true);
   } catch (const Cancelled& e) {
-    return fail(fmt::format("sylva: {}", e.what()), 128 + (e.signal() ? e.signal() : 2), true);
+    // Under a launcher, a SIGTERM is how mpirun stops the ranks when one of them failed or it was interrupted.
+    const std::string why = ranks().distributed() && e.signal() == 15
+                                ? " (the launcher stops every rank this way when a rank fails or the job is interrupted: its "
+                                  "message above or below says which)"
+                                : "";
+    return fail(fmt::format("sylva: {}{}", e.what(), why), 128 + (e.signal() ? e.signal() : 2), true);
   } catch (const std::exception& e) {
     return fail(fmt::format("sylva: internal error: {}", e.what()), 70);
   }

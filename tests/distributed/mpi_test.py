@@ -185,10 +185,13 @@ def check_no_outputs(out, what):
 
 
 def without_run_specifics(j):
-    """run.json without what may differ between equal runs: timings, the threads and the ranks."""
+    """run.json without what may differ between equal runs: timings, the threads and the ranks, and what
+    rank 0 reports of its own share (its hit lists' bytes, the bytes it received), and in a sweep the scenes
+    built and which one a run used (each rank builds the scenes of its own block of combinations)."""
     if isinstance(j, dict):
         return {k: without_run_specifics(v) for k, v in j.items()
-                if k not in ("timing_s", "threads", "ranks") and k != "seconds" and not k.endswith("_seconds")}
+                if k not in ("timing_s", "threads", "ranks", "form_factor_bytes", "exchanged_bytes", "scenes_built")
+                and k != "seconds" and not k.endswith("_seconds") and not (k == "scene" and isinstance(v, int))}
     if isinstance(j, list):
         return [without_run_specifics(v) for v in j]
     return j
@@ -252,6 +255,18 @@ def case_same(args):
             d = json_differences(ref_json, without_run_specifics(json.load(f)))
         if d:
             raise Failure(f"run.json of {name} differs from the plain run's:\n" + "\n".join(d[:40]))
+    # Each rank keeps the hit lists of its own receivers only: rank 0's share falls with the rank count.
+    hit_lists = []
+    for name, r in runs:
+        with open(os.path.join(args.out, name, "run.json")) as f:
+            rad = json.load(f).get("radiosity")
+        if rad and r:
+            hit_lists.append((r, rad["form_factor_bytes"]))
+    for (r1, b1), (r2, b2) in zip(hit_lists, hit_lists[1:]):
+        if r2 > r1 and not b2 < b1:
+            raise Failure(f"rank 0's hit lists: {b1} bytes on {r1} ranks, {b2} on {r2}: expected fewer")
+    if hit_lists:
+        log("rank 0's hit lists: " + ", ".join(f"{b} bytes on {r} ranks" for r, b in hit_lists))
     log(f"identical: {', '.join(args.files)} and run.json (but for timings, threads and ranks) "
         f"over a plain run and {', '.join(str(r) for r in args.ranks)} ranks")
 

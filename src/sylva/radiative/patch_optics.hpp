@@ -4,7 +4,6 @@
 // side = 2 * patch + (0 front, 1 back). W/m^2.
 
 #include <cstddef>
-#include <span>
 #include <vector>
 
 #include <sylva/radiative/radiative_scene.hpp>
@@ -17,8 +16,6 @@ struct PatchOptics {
   std::vector<double> rf, tf, rb, tb;
 
   explicit PatchOptics(const RadiativeScene& scene);
-  // The optics of `patches` only, entry i for patches[i].
-  PatchOptics(const RadiativeScene& scene, std::span<const PatchId> patches);
 
   // B of patch i from its two sides' H: B_front = rf H_front + tb H_back, B_back = rb H_back + tf H_front
   // (reflection returns light to the side it arrived on, transmission passes it to the other side).
@@ -28,6 +25,16 @@ struct PatchOptics {
       const double hf = h[(2 * i) * bands + k], hb = h[(2 * i + 1) * bands + k];
       b[(2 * i) * bands + k] = rf[p] * hf + tb[p] * hb;
       b[(2 * i + 1) * bands + k] = rb[p] * hb + tf[p] * hf;
+    }
+  }
+  // The same for patch i's two sides held apart from the per-side arrays: h and b point to its front's bands
+  // followed by its back's (2 x bands values each).
+  void scatter_sides(std::size_t i, const double* h, double* b) const {
+    for (std::size_t k = 0; k < bands; ++k) {
+      const std::size_t p = i * bands + k;
+      const double hf = h[k], hb = h[bands + k];
+      b[k] = rf[p] * hf + tb[p] * hb;
+      b[bands + k] = rb[p] * hb + tf[p] * hf;
     }
   }
   // What patch i absorbs per unit area in band k from its sides' H: (1 - rf - tf) H_f + (1 - rb - tb) H_b.

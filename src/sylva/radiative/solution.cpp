@@ -35,31 +35,18 @@ std::vector<std::vector<double>> absorbed_by_component(const RadiativeScene& sce
   return out;
 }
 
-namespace {
-
-// Fills the optics of n patches, entry i for patch_of(i).
-template <typename PatchOf>
-void fill_optics(PatchOptics& o, const RadiativeScene& scene, std::size_t n, PatchOf&& patch_of) {
-  for (auto* v : {&o.rf, &o.tf, &o.rb, &o.tb}) v->resize(n * o.bands);
+PatchOptics::PatchOptics(const RadiativeScene& scene) : bands(scene.bands().size()) {
+  const std::size_t n = scene.geometry().patch_count();
+  for (auto* v : {&rf, &tf, &rb, &tb}) v->resize(n * bands);
   for (std::size_t i = 0; i < n; ++i) {
-    const ComponentOptics& c = scene.optics_of(patch_of(i));
-    for (std::size_t k = 0; k < o.bands; ++k) {
-      o.rf[i * o.bands + k] = c.front.reflectance[k];
-      o.tf[i * o.bands + k] = c.front.transmittance[k];
-      o.rb[i * o.bands + k] = c.back.reflectance[k];
-      o.tb[i * o.bands + k] = c.back.transmittance[k];
+    const ComponentOptics& c = scene.optics_of(PatchId(i));
+    for (std::size_t k = 0; k < bands; ++k) {
+      rf[i * bands + k] = c.front.reflectance[k];
+      tf[i * bands + k] = c.front.transmittance[k];
+      rb[i * bands + k] = c.back.reflectance[k];
+      tb[i * bands + k] = c.back.transmittance[k];
     }
   }
-}
-
-}  // namespace
-
-PatchOptics::PatchOptics(const RadiativeScene& scene) : bands(scene.bands().size()) {
-  fill_optics(*this, scene, scene.geometry().patch_count(), [](std::size_t i) { return PatchId(i); });
-}
-
-PatchOptics::PatchOptics(const RadiativeScene& scene, std::span<const PatchId> patches) : bands(scene.bands().size()) {
-  fill_optics(*this, scene, patches.size(), [&](std::size_t i) { return patches[i]; });
 }
 
 }  // namespace sylva

@@ -247,21 +247,22 @@ std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& 
 }
 
 // Per-receiver lists of the received (receiver, source) slot pairs, sources in increasing order as on one
-// rank.
-void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received, std::size_t slots,
+// rank; offsets over this rank's slots only (from its first slot).
+void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received,
                      std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
+  const std::size_t first = 2 * part.begin(), slots = 2 * part.own_patches();
   offsets.assign(slots + 1, 0);
   for (const auto& from : received)
-    for (std::uint64_t pair : from) ++offsets[(pair >> 32) + 1];
+    for (std::uint64_t pair : from) ++offsets[(pair >> 32) - first + 1];
   for (std::size_t s = 0; s < slots; ++s) offsets[s + 1] += offsets[s];
   sources.resize(offsets[slots]);
   std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
   for (auto& from : received) {
-    for (std::uint64_t pair : from) sources[fill[pair >> 32]++] = std::uint32_t(pair);
+    for (std::uint64_t pair : from) sources[fill[(pair >> 32) - first]++] = std::uint32_t(pair);
     std::vector<std::uint64_t>().swap(from);
   }
-  parallel_for_chunks(2 * part.own_patches(), 512, [&](std::size_t b, std::size_t e, std::size_t) {
-    for (std::size_t slot = 2 * part.begin() + b; slot < 2 * part.begin() + e; ++slot)
+  parallel_for_chunks(slots, 512, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t slot = b; slot < e; ++slot)
       std::sort(sources.begin() + std::ptrdiff_t(offsets[slot]), sources.begin() + std::ptrdiff_t(offsets[slot + 1]));
   });
 }
@@ -315,14 +316,17 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
     std::vector<std::vector<std::uint64_t>> received = send_to_receivers(*partition, targets, ff.m_rays, k);
     for (std::size_t r = 0; r < received.size(); ++r)
       if (int(r) != ranks().rank()) ff.m_exchanged += received[r].size() * sizeof(std::uint64_t);
-    invert_received(*partition, received, sides, ff.m_offsets, ff.m_sources);
+    invert_received(*partition, received, ff.m_offsets, ff.m_sources);
+    ff.m_first_slot = 2 * partition->begin();
   }
   ff.m_seconds_inversion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return ff;
 }
 
 std::vector<std::uint32_t> FormFactors::incoming(std::uint32_t side) const {
-  const auto in = incoming_at(slot_of(side));
+  const std::size_t slot = slot_of(side);
+  SYLVA_CHECK(slot >= m_first_slot && slot + 1 - m_first_slot < m_offsets.size(), "side {} is another rank's receiver", side);
+  const auto in = incoming_at(slot);
   std::vector<std::uint32_t> out(in.size());
   for (std::size_t i = 0; i < in.size(); ++i) out[i] = side_at(in[i]);
   return out;

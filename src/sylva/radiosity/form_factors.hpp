@@ -75,15 +75,16 @@ class FormFactors {
     return m_rays[t] ? double(m_sky[t]) / m_rays[t] : 0.0;
   }
   // The sides whose rays reached `side`, one entry per ray, in increasing order of their slots (so the rays
-  // of one source are consecutive).
+  // of one source are consecutive). Over several ranks, for this rank's sides only (else it throws).
   std::vector<std::uint32_t> incoming(std::uint32_t side) const;
 
-  // By slot, for the solver: the counts, and the slots whose rays reached `slot`, in increasing order.
+  // By slot, for the solver: the counts, and the slots whose rays reached `slot`, in increasing order (over
+  // several ranks, of this rank's slots only).
   std::uint32_t rays_at(std::size_t slot) const { return m_rays[slot]; }
   std::uint32_t sky_at(std::size_t slot) const { return m_sky[slot]; }
   std::uint32_t lost_at(std::size_t slot) const { return m_lost[slot]; }
   std::span<const std::uint32_t> incoming_at(std::size_t slot) const {
-    return {m_sources.data() + m_offsets[slot], m_sources.data() + m_offsets[slot + 1]};
+    return {m_sources.data() + m_offsets[slot - m_first_slot], m_sources.data() + m_offsets[slot - m_first_slot + 1]};
   }
   // F(from -> to) estimated from the lists.
   double factor(std::uint32_t from, std::uint32_t to) const;
@@ -105,7 +106,8 @@ class FormFactors {
   int m_k = 0;
   std::vector<std::uint32_t> m_order;      // per position, its patch
   std::vector<std::uint32_t> m_position;   // per patch, its position
-  std::vector<std::uint64_t> m_offsets;    // per slot, and one past the end
+  std::vector<std::uint64_t> m_offsets;    // per slot of this rank's (from m_first_slot), and one past the end
+  std::size_t m_first_slot = 0;
   std::vector<std::uint32_t> m_sources;    // source slots
   std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;  // per slot
   std::uint64_t m_total_rays = 0, m_buried = 0, m_exchanged = 0;

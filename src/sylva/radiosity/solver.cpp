@@ -27,16 +27,16 @@ using radiosity_detail::seconds_since;
 // exitance and irradiance, so that every rank holds the whole solution.
 class HitListIteration {
  public:
-  HitListIteration(const FormFactors& ff, const RadiativeScene& scene, const PatchPartition& part, RadiativeSolution& sol,
-                   const std::vector<double>& h0)
-      : m_ff(ff), m_part(part), m_sol(sol), m_first(part.begin()), m_n(part.own_patches()), m_nb(scene.bands().size()),
-        m_optics(scene, part.order().subspan(m_first, m_n)), m_area(m_n), m_dh(2 * m_n * m_nb), m_db(2 * m_n * m_nb, 0.0),
-        m_exitance(2 * m_n * m_nb, 0.0), m_irradiance(2 * m_n * m_nb), m_flux(2 * part.patch_count() * m_nb, 0.0) {
-    const Scene& g = scene.geometry();
-    for (std::size_t j = 0; j < m_n; ++j) m_area[j] = g.patch(part.patch_at(m_first + j)).area;
+  HitListIteration(const FormFactors& ff, const PatchOptics& optics, const Scene& scene, const PatchPartition& part,
+                   RadiativeSolution& sol, std::vector<double> h0)
+      : m_ff(ff), m_optics(optics), m_part(part), m_sol(sol), m_first(part.begin()), m_n(part.own_patches()),
+        m_nb(optics.bands), m_area(m_n), m_dh(2 * m_n * m_nb), m_db(2 * m_n * m_nb, 0.0), m_exitance(2 * m_n * m_nb, 0.0) {
+    for (std::size_t j = 0; j < m_n; ++j) m_area[j] = scene.patch(part.patch_at(m_first + j)).area;
     for (std::size_t l = 0; l < 2 * m_n; ++l)
       std::copy_n(&h0[std::size_t(side_of(l)) * m_nb], m_nb, &m_dh[l * m_nb]);
+    std::vector<double>().swap(h0);
     m_irradiance = m_dh;
+    m_flux.assign(2 * part.patch_count() * m_nb, 0.0);
     // Rays returned to the side they left (porous crown facets) are emitted again unchanged, a share f_s
     // of every emission, so the side's exitance is what it scatters over (1 - f_s): the geometric series of
     // the returns summed at once. Only the rays that leave carry flux out.
@@ -55,7 +55,7 @@ class HitListIteration {
   // The exitance of the order whose irradiance is in dh, with what its sides emit again.
   void scatter() {
     for_own_patches(nullptr, 0, [&](std::size_t j, double*) {
-      m_optics.scatter(j, m_dh.data(), m_db.data());
+      m_optics.scatter_sides(m_part.patch_at(m_first + j), &m_dh[2 * j * m_nb], &m_db[2 * j * m_nb]);
       if (m_re.empty()) return;
       for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
         for (std::size_t k = 0; k < m_nb; ++k) m_db[l * m_nb + k] *= m_re[l];
@@ -117,10 +117,12 @@ class HitListIteration {
     });
   }
 
-  // The solution's exitance and irradiance, per side (2 * patch + side bit), of every rank's patches.
+  // The solution's exitance and irradiance, per side (2 * patch + side bit), of every rank's patches. The
+  // iteration's arrays are released first, so that the peak stays the iteration's.
   void finish() {
-    m_sol.exitance = to_sides(m_exitance);
-    m_sol.irradiance = to_sides(m_irradiance);
+    for (std::vector<double>* v : {&m_dh, &m_db, &m_flux}) std::vector<double>().swap(*v);
+    m_sol.exitance = to_sides(std::move(m_exitance));
+    m_sol.irradiance = to_sides(std::move(m_irradiance));
   }
 
   std::vector<double>& residual() { return m_residual; }
@@ -138,14 +140,17 @@ class HitListIteration {
   }
 
   // This rank's per-slot values as the solution's per-side array of all patches.
-  std::vector<double> to_sides(const std::vector<double>& own) {
-    std::vector<double> all(2 * m_part.patch_count() * m_nb, 0.0);
-    std::copy(own.begin(), own.end(), all.begin() + std::ptrdiff_t(2 * m_first * m_nb));
-    share(all);
-    std::vector<double> sides(all.size());
-    parallel_for_chunks(all.size() / m_nb, 4096, [&](std::size_t b, std::size_t e, std::size_t) {
+  std::vector<double> to_sides(std::vector<double> own) {
+    if (m_part.distributed()) {
+      std::vector<double> all(2 * m_part.patch_count() * m_nb, 0.0);
+      std::copy(own.begin(), own.end(), all.begin() + std::ptrdiff_t(2 * m_first * m_nb));
+      own = std::move(all);
+      share(own);
+    }
+    std::vector<double> sides(own.size());
+    parallel_for_chunks(own.size() / m_nb, 4096, [&](std::size_t b, std::size_t e, std::size_t) {
       for (std::size_t slot = b; slot < e; ++slot)
-        std::copy_n(&all[slot * m_nb], m_nb, &sides[std::size_t(m_ff.side_at(std::uint32_t(slot))) * m_nb]);
+        std::copy_n(&own[slot * m_nb], m_nb, &sides[std::size_t(m_ff.side_at(std::uint32_t(slot))) * m_nb]);
     });
     return sides;
   }
@@ -195,10 +200,10 @@ class HitListIteration {
   }
 
   const FormFactors& m_ff;
+  const PatchOptics& m_optics;
   const PatchPartition& m_part;
   RadiativeSolution& m_sol;
   std::size_t m_first, m_n, m_nb;  // this rank's first position and patches; bands
-  PatchOptics m_optics;            // of this rank's patches
   std::vector<double> m_area;      // of this rank's patches
   std::vector<double> m_re;        // per own slot, 1 / (1 - returned fraction), or empty
   std::vector<double> m_dh, m_db, m_exitance, m_irradiance;  // per own slot and band
@@ -254,8 +259,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   rep.seconds_form_factors = m_seconds_ff;
   rep.seconds_sun = m_cache->seconds_sun();
 
-  HitListIteration orders(ff, scene, part, sol, h0);
-  std::vector<double>().swap(h0);
+  HitListIteration orders(ff, optics, scene.geometry(), part, sol, std::move(h0));
   // first_exitance stays the first emission (the BRF sensor's single scattering at a point); what the
   // returns add to it is counted with the multiple scattering.
   Progress progress("radiosity", 0, "orders");

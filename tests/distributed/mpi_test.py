@@ -45,8 +45,15 @@ def mpirun_command(mpirun, ranks):
     return [mpirun, "-np", str(ranks), "--oversubscribe", "--bind-to", "none", "--mca", "btl", "self,vader"]
 
 
-def environment():
+def environment(launched=False):
+    """The environment of a run; `launched`: of the ranks under mpirun."""
     env = dict(os.environ)
+    if launched and "ASAN_OPTIONS" in env:
+        # Under the sanitizers (scripts/sanitize): OpenMPI's components, loaded with dlopen and unloaded by
+        # MPI_Finalize, keep process-lifetime allocations that LeakSanitizer can only attribute to an
+        # "unknown module", so no suppression matches them. The ranks are checked for memory errors and
+        # undefined behaviour; sylva's own leaks are checked by the single-process tests.
+        env["ASAN_OPTIONS"] += ":detect_leaks=0"
     if os.geteuid() == 0:  # CI runs as root; OpenMPI refuses to unless told twice
         env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
         env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
@@ -214,7 +221,6 @@ def json_differences(a, b, path="run.json"):
 
 
 def case_same(args):
-    env = environment()
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(args.out)
     runs = [("plain", None)] + [(f"np{r}", r) for r in args.ranks]
@@ -223,7 +229,7 @@ def case_same(args):
         cmd = sylva_command(args, args.experiment, folder, quiet=False)
         if ranks is not None:
             cmd = mpirun_command(args.mpirun, ranks) + cmd
-        rc, stdout, stderr, seconds = run(cmd, folder, env)
+        rc, stdout, stderr, seconds = run(cmd, folder, environment(launched=ranks is not None))
         if rc != 0:
             raise Failure(f"{name}: exit code {rc}\n--- stdout\n{stdout}\n--- stderr\n{stderr}")
         check_no_process_left(folder, name)
@@ -273,7 +279,7 @@ def case_same(args):
 
 def start_long_run(args, ranks=2):
     """Starts the long run on `ranks` ranks and waits until every rank is at work: (process, stderr path)."""
-    env = environment()
+    env = environment(launched=True)
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(os.path.dirname(args.out) or ".", exist_ok=True)
     err_path = args.out + ".stderr"
@@ -354,7 +360,7 @@ def case_sigint(args):
 
 
 def case_bad_input(args):
-    env = environment()
+    env = environment(launched=True)
     shutil.rmtree(args.out, ignore_errors=True)
     cmd = mpirun_command(args.mpirun, 2) + sylva_command(args, args.experiment, args.out)
     rc, stdout, stderr, seconds = run(cmd, args.out, env, timeout=60)

@@ -128,27 +128,30 @@ std::vector<double> Ranks::ordered_sum(std::vector<double>& partials, const Bloc
   return total;
 }
 
-void Ranks::sum_exact(std::span<std::int64_t> values) const {
-  if (!distributed()) return;
 #ifdef SYLVA_WITH_MPI
+namespace {
+// Element-wise sums over MPI's world, in place, in pieces below INT_MAX elements.
+template <typename T>
+void sum_in_place(std::span<T> values, MPI_Datatype type) {
   for (std::size_t at = 0; at < values.size(); at += k_piece)
-    check(MPI_Allreduce(MPI_IN_PLACE, values.data() + at, int(std::min(k_piece, values.size() - at)), MPI_INT64_T, MPI_SUM,
+    check(MPI_Allreduce(MPI_IN_PLACE, values.data() + at, int(std::min(k_piece, values.size() - at)), type, MPI_SUM,
                         MPI_COMM_WORLD),
           "allreduce");
-#else
-  (void)values;
+}
+}  // namespace
+#endif
+
+void Ranks::sum_exact([[maybe_unused]] std::span<std::int64_t> values) const {
+  if (!distributed()) return;
+#ifdef SYLVA_WITH_MPI
+  sum_in_place(values, MPI_INT64_T);
 #endif
 }
 
-void Ranks::sum_exact(std::span<std::uint64_t> values) const {
+void Ranks::sum_exact([[maybe_unused]] std::span<std::uint64_t> values) const {
   if (!distributed()) return;
 #ifdef SYLVA_WITH_MPI
-  for (std::size_t at = 0; at < values.size(); at += k_piece)
-    check(MPI_Allreduce(MPI_IN_PLACE, values.data() + at, int(std::min(k_piece, values.size() - at)), MPI_UINT64_T, MPI_SUM,
-                        MPI_COMM_WORLD),
-          "allreduce");
-#else
-  (void)values;
+  sum_in_place(values, MPI_UINT64_T);
 #endif
 }
 

@@ -318,45 +318,47 @@ def wait_stopped(proc, out, what):
     return rc, time.monotonic() - t0
 
 
-def case_kill(args):
+def stop_a_long_run(args, what, stop, check_stderr=lambda stderr: None):
+    """Starts the long run, stops it with stop(proc) and checks that mpirun ends non-zero, that
+    check_stderr(stderr) passes, and that no output and no process are left."""
     proc, err_path = start_long_run(args)
     try:
+        stop(proc)
+        rc, seconds = wait_stopped(proc, args.out, what)
+        stderr = open(err_path).read()
+        log(f"mpirun ended {seconds:.1f} s later with exit code {rc}\n--- stderr\n{stderr}---")
+        if rc == 0:
+            raise Failure(f"mpirun exited 0 after {what}")
+        check_stderr(stderr)
+        check_no_outputs(args.out, what)
+        check_no_process_left(args.out, what)
+    finally:
+        if proc.poll() is None:
+            end_everything(proc, args.out)
+    log(f"stopped cleanly: exit code {rc}, no output, no process left")
+
+
+def case_kill(args):
+    def kill_rank_1(proc):
         victims = [p for p in children(proc.pid) if rank_of(p) == 1]
         if not victims:
             raise Failure("no rank 1 among mpirun's children")
         log(f"SIGKILL to rank 1 (pid {victims[0]}) of mpirun (pid {proc.pid})")
         os.kill(victims[0], signal.SIGKILL)
-        rc, seconds = wait_stopped(proc, args.out, "rank 1 killed")
-        stderr = open(err_path).read()
-        log(f"mpirun ended {seconds:.1f} s later with exit code {rc}\n--- stderr\n{stderr}---")
-        if rc == 0:
-            raise Failure("mpirun exited 0 after a rank was killed")
+
+    def names_rank_1(stderr):
         if not re.search(r"rank 1 .*(signal 9|Killed)", stderr, re.S):
             raise Failure("stderr does not name the killed rank (rank 1, signal 9)")
-        check_no_outputs(args.out, "rank 1 killed")
-        check_no_process_left(args.out, "rank 1 killed")
-    finally:
-        if proc.poll() is None:
-            end_everything(proc, args.out)
-    log(f"stopped cleanly: exit code {rc}, no output, no process left")
+
+    stop_a_long_run(args, "rank 1 killed", kill_rank_1, names_rank_1)
 
 
 def case_sigint(args):
-    proc, err_path = start_long_run(args)
-    try:
+    def interrupt(proc):
         log(f"SIGINT to mpirun (pid {proc.pid})")
         os.kill(proc.pid, signal.SIGINT)
-        rc, seconds = wait_stopped(proc, args.out, "SIGINT to mpirun")
-        stderr = open(err_path).read()
-        log(f"mpirun ended {seconds:.1f} s later with exit code {rc}\n--- stderr\n{stderr}---")
-        if rc == 0:
-            raise Failure("mpirun exited 0 after SIGINT")
-        check_no_outputs(args.out, "SIGINT to mpirun")
-        check_no_process_left(args.out, "SIGINT to mpirun")
-    finally:
-        if proc.poll() is None:
-            end_everything(proc, args.out)
-    log(f"stopped cleanly: exit code {rc}, no output, no process left")
+
+    stop_a_long_run(args, "SIGINT to mpirun", interrupt)
 
 
 def case_bad_input(args):

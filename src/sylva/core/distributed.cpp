@@ -204,19 +204,6 @@ std::vector<std::vector<std::uint64_t>> Ranks::exchange(const std::vector<std::v
   return received;
 }
 
-void Ranks::broadcast(std::string& bytes) const {
-  if (!distributed()) return;
-#ifdef SYLVA_WITH_MPI
-  unsigned long long n = bytes.size();
-  check(MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "broadcast");
-  bytes.resize(std::size_t(n));
-  for (std::size_t at = 0; at < bytes.size(); at += k_piece)
-    check(MPI_Bcast(bytes.data() + at, int(std::min(k_piece, bytes.size() - at)), MPI_CHAR, 0, MPI_COMM_WORLD), "broadcast");
-#else
-  (void)bytes;
-#endif
-}
-
 std::vector<std::string> Ranks::gather(const std::string& mine) const {
   if (!distributed()) return {mine};
   std::vector<std::string> out;
@@ -233,13 +220,6 @@ std::vector<std::string> Ranks::gather(const std::string& mine) const {
     for (std::size_t r = 0; r < counts.size(); ++r) out.push_back(all.substr(std::size_t(displs[r]), std::size_t(counts[r])));
 #endif
   return out;
-}
-
-void Ranks::barrier() const {
-  if (!distributed()) return;
-#ifdef SYLVA_WITH_MPI
-  check(MPI_Barrier(MPI_COMM_WORLD), "barrier");
-#endif
 }
 
 void Ranks::abort(const std::string& message, int code) const {

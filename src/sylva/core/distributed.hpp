@@ -70,11 +70,8 @@ class Ranks {
   bool all(bool ok) const;
   // send[r] goes to rank r; returns what each rank sent to this one, in rank order.
   std::vector<std::vector<std::uint64_t>> exchange(const std::vector<std::vector<std::uint64_t>>& send) const;
-  // The root's bytes on every rank.
-  void broadcast(std::string& bytes) const;
   // Every rank's string, in rank order, on the root (empty on the others).
   std::vector<std::string> gather(const std::string& mine) const;
-  void barrier() const;
   // Ends every rank of the job with `code` after printing `message` on this rank's stderr.
   [[noreturn]] void abort(const std::string& message, int code) const;
 

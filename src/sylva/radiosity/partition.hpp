@@ -35,8 +35,6 @@ class PatchPartition {
   PatchId patch_at(std::size_t position) const { return m_order[position]; }
   std::span<const PatchId> order() const { return m_order; }
   std::uint32_t position_of(PatchId p) const { return m_position[p]; }
-  int owner(PatchId p) const { return m_blocks.owner(m_position[p]); }
-  bool owns(PatchId p) const { return owner(p) == m_rank; }
   bool distributed() const { return m_blocks.parts() > 1; }
 
   // After every rank set its own patches' `width` values (patch p's at data[p * width]), every rank holds

@@ -1,6 +1,7 @@
 #include <sylva/experiment/scene_file.hpp>
 
 #include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -179,27 +180,31 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
     for (const PlantReport& r : kind.plants)
       for (PatchId p = r.first_patch; p < r.end_patch; ++p)
         if (scene.patch(p).component == *leaf_id) leaves.push_back(p);
+  // Structure control runs in parallel, leaf by leaf or plant by plant: every patch owns its vertices and
+  // every plant its patches, so the scene does not depend on the threads.
   const auto pivots = [&] {
-    std::vector<Vec3> v;
-    for (PatchId p : leaves) v.push_back(PlantModel::leaf_pivot(scene, p));
+    std::vector<Vec3> v(leaves.size());
+    parallel_for(leaves.size(), [&](std::size_t i) { v[i] = PlantModel::leaf_pivot(scene, leaves[i]); });
     return v;
   };
+  const auto fit_all = [&] { parallel_for(kind.plants.size(), [&](std::size_t i) { model->fit(scene, kind.plants[i]); }, 1); };
   if (lad && !leaves.empty()) {
     impose_lad(scene, leaves, *lad, seed, pivots());
-    for (PlantReport& r : kind.plants) model->fit(scene, r);  // re-oriented leaves moved the crown's edge
+    fit_all();  // re-oriented leaves moved the crown's edge
   }
   if (lai && !leaves.empty()) {
     // The kind's own leaves reach the target, whatever other kinds share the component.
     impose_lai(scene, leaves, *lai, pivots());
-    for (PlantReport& r : kind.plants) model->fit(scene, r);
+    fit_all();
     // Fitting changed leaf areas a little; a second scaling restores the LAI (and moves crowns by far
     // less than a leaf's length).
     impose_lai(scene, leaves, *lai, pivots());
   }
   // Nothing may reach below the ground it stands on (a drooping blade tip): such a patch is lifted just
   // above it, and counted.
-  std::size_t lifted = 0;
-  for (const PlantReport& r : kind.plants)
+  std::vector<std::size_t> lifted_of(kind.plants.size(), 0);
+  parallel_for(kind.plants.size(), [&](std::size_t k) {
+    const PlantReport& r = kind.plants[k];
     for (PatchId p = r.first_patch; p < r.end_patch; ++p) {
       double low = 1e300;
       const Patch& patch = scene.patch(p);
@@ -210,10 +215,12 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
       if (low < r.base.z - 1e-3) {
         const double up = r.base.z - low + 1e-3;
         scene.map_patch(p, [&](const Vec3& x) { return Vec3{x.x, x.y, x.z + up}; });
-        ++lifted;
+        ++lifted_of[k];
       }
     }
-  for (PlantReport& r : kind.plants) measure_plant(scene, r, spec.leaf_component);
+    measure_plant(scene, kind.plants[k], spec.leaf_component);
+  }, 1);
+  const std::size_t lifted = std::accumulate(lifted_of.begin(), lifted_of.end(), std::size_t(0));
   if (std::find(report.leaf_components.begin(), report.leaf_components.end(), spec.leaf_component) == report.leaf_components.end())
     report.leaf_components.push_back(spec.leaf_component);
   double kind_area = 0;

@@ -1,5 +1,6 @@
 #include <sylva/plants/structure.hpp>
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -8,6 +9,7 @@
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/error.hpp>
+#include <sylva/core/parallel.hpp>
 
 namespace sylva {
 
@@ -80,7 +82,8 @@ double impose_lai(Scene& scene, std::span<const PatchId> leaves, double target, 
   for (PatchId id : leaves) area += scene.patch(id).area;
   if (!(area > 0)) throw InputError(fmt::format("no leaf area to scale to LAI {}", target));
   const double s = std::sqrt(target * scene.tile().area() / area);
-  for (std::size_t i = 0; i < leaves.size(); ++i) scene.transform_patch(leaves[i], Mat3{}, pivot_of(scene, pivots, i, leaves[i]), s);
+  // Every patch owns its vertices, so the leaves move independently, in parallel.
+  parallel_for(leaves.size(), [&](std::size_t i) { scene.transform_patch(leaves[i], Mat3{}, pivot_of(scene, pivots, i, leaves[i]), s); });
   return s;
 }
 
@@ -93,16 +96,20 @@ void impose_lad(Scene& scene, std::span<const PatchId> leaves, const LeafAngleDi
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[rng.uniform_int(std::uint32_t(i))]);
+  // The draws in leaf order, from one stream; then the leaves turn independently, in parallel.
+  std::vector<std::array<double, 2>> draws(n);
   for (std::size_t i = 0; i < n; ++i) {
+    const double u = rng.uniform();
+    draws[i] = {(order[i] + u) / double(n), 2 * pi * rng.uniform()};
+  }
+  parallel_for(n, [&](std::size_t i) {
     const PatchId id = leaves[i];
-    const double theta = lad.inverse_cdf((order[i] + rng.uniform()) / double(n));
-    const double phi = 2 * pi * rng.uniform();
-    Vec3 target = leaf_normal(theta, phi);
+    Vec3 target = leaf_normal(lad.inverse_cdf(draws[i][0]), draws[i][1]);
     const Vec3 now = scene.patch(id).normal;
     // Keep the face that was up, up: a leaf's two sides may have different optics.
     if (now.z < 0) target = -target;
     scene.transform_patch(id, Mat3::rotation_between(now, target), pivot_of(scene, pivots, i, id));
-  }
+  });
 }
 
 }  // namespace sylva

@@ -1,5 +1,7 @@
 """Experiments from dicts and files: results as numpy arrays with coordinates, shapes and dtypes."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -91,6 +93,11 @@ def test_photon_solver(small):
 def test_output_folder_and_force(small, tmp_path):
     r = sylva.run_experiment(small, out=tmp_path)
     assert (tmp_path / "brf.csv").exists() and len(r.files) >= 5
+    # run.json holds the estimate printed before the run beside what the process held: the peak covers at
+    # least the ray caster (Embree's own count) and the estimate is of the same order as the peak.
+    mem = json.loads((tmp_path / "run.json").read_text())["memory"]
+    assert mem["peak_bytes"] > mem["ray_caster_bytes"] > 0
+    assert 0 < mem["estimate_bytes"] < mem["peak_bytes"] * 10
     with pytest.raises(sylva.InputError, match="exists and is not empty; use --force"):
         sylva.run_experiment(small, out=tmp_path)
     sylva.run_experiment(sylva.parse_experiment(small), out=tmp_path, force=True)

@@ -192,12 +192,12 @@ def check_no_outputs(out, what):
 
 
 def without_run_specifics(j):
-    """run.json without what may differ between equal runs: timings, the threads and the ranks, and what
+    """run.json without what may differ between equal runs: timings, memory, the threads and the ranks, and what
     rank 0 reports of its own share (its hit lists' bytes, the bytes it received), and in a sweep the scenes
     built and which one a run used (each rank builds the scenes of its own block of combinations)."""
     if isinstance(j, dict):
         return {k: without_run_specifics(v) for k, v in j.items()
-                if k not in ("timing_s", "threads", "ranks", "form_factor_bytes", "exchanged_bytes", "scenes_built")
+                if k not in ("timing_s", "memory", "threads", "ranks", "form_factor_bytes", "exchanged_bytes", "scenes_built")
                 and k != "seconds" and not k.endswith("_seconds") and not (k == "scene" and isinstance(v, int))}
     if isinstance(j, list):
         return [without_run_specifics(v) for v in j]

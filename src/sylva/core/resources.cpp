@@ -1,5 +1,6 @@
 #include <sylva/core/resources.hpp>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <atomic>
@@ -16,6 +17,12 @@
 namespace sylva {
 namespace {
 std::atomic<std::uint64_t> g_cap{0};
+}
+
+std::uint64_t peak_memory_bytes() {
+  rusage ru{};
+  if (getrusage(RUSAGE_SELF, &ru) != 0) return 0;
+  return std::uint64_t(ru.ru_maxrss) * 1024;  // Linux reports kB
 }
 
 std::uint64_t available_memory_bytes() {

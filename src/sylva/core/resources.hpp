@@ -5,12 +5,44 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace sylva {
 
 // Bytes of memory the kernel says can be had without swapping (MemAvailable); 0 if unknown.
 std::uint64_t available_memory_bytes();
+
+// The process's peak resident memory so far (getrusage's maximum resident set), bytes; 0 if unknown.
+std::uint64_t peak_memory_bytes();
+
+// An allocator whose value-initialisation (vector::resize, vector(n)) leaves elements uninitialised, so that
+// the pages of a large buffer are made resident only when they are first written, not all at once.
+template <typename T, typename A = std::allocator<T>>
+class DefaultInitAllocator : public A {
+  using traits = std::allocator_traits<A>;
+
+ public:
+  template <typename U>
+  struct rebind {
+    using other = DefaultInitAllocator<U, typename traits::template rebind_alloc<U>>;
+  };
+  using A::A;
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    traits::construct(static_cast<A&>(*this), p, std::forward<Args>(args)...);
+  }
+};
+// A vector of trivially constructible values whose resize() writes nothing.
+template <typename T>
+using UninitVector = std::vector<T, DefaultInitAllocator<T>>;
 
 // A cap on the memory one estimate may ask for, in bytes; 0 = no cap (the default). Process-wide.
 void set_memory_cap(std::uint64_t bytes);

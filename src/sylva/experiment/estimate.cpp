@@ -9,9 +9,24 @@
 
 namespace sylva {
 namespace {
-// Embree's BVH over triangles and user-geometry discs: about this many bytes per primitive
-// (measured order of magnitude for Embree 3's default build quality, with headroom).
-constexpr std::uint64_t bvh_bytes_per_primitive = 160;
+// Embree's structures per primitive it stores (its BVH nodes, its copy of the primitive and its share of the
+// build's arrays), as Embree's own memory count gives them (run.json memory.ray_caster_bytes, docs/performance.md
+// "Where the bytes go"), with a little headroom: triangles of one mesh, oriented discs, and an instance.
+constexpr std::uint64_t bvh_bytes_per_triangle = 64, bvh_bytes_per_disc = 64, bvh_bytes_per_instance = 512;
+
+// Embree's bytes for the scene: an instanced leaf cloud stores its leaves once, and one instance per crown.
+std::uint64_t ray_caster_bytes(const Scene& s) {
+  std::uint64_t discs = s.discs().size(), instances = 0;
+  const std::vector<std::uint8_t> instanced = s.instanced_clouds();
+  for (std::size_t c = 0; c < instanced.size(); ++c)
+    if (instanced[c]) {
+      const Scene::DiscCloud& cl = s.disc_clouds()[c];
+      discs -= std::uint64_t(cl.leaves) * (cl.origins.size() - 1);
+      instances += cl.origins.size();
+    }
+  return s.triangles().size() * bvh_bytes_per_triangle + discs * bvh_bytes_per_disc + instances * bvh_bytes_per_instance;
+}
+
 std::uint64_t output_bytes(const Experiment& x, const OutputSelection& outputs) {
   const std::uint64_t bands = x.bands.size(), buffers = 4u << 20;
   const OutputPlan plan(outputs, x.world.elements().patches);
@@ -41,28 +56,32 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
   RunEstimate e;
   const Scene& s = x.world.geometry();
   const std::uint64_t patches = s.patch_count(), sides = 2 * patches, bands = x.bands.size();
-  const std::uint64_t primitives = s.triangles().size() + s.discs().size();
   e.scene_bytes = patches * sizeof(Patch) + s.triangles().size() * (sizeof(Triangle) + sizeof(Vec3f) + sizeof(float)) +
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
-                  s.outlines().size() * sizeof(std::uint32_t) + primitives * bvh_bytes_per_primitive;
+                  s.outlines().size() * sizeof(std::uint32_t) + ray_caster_bytes(s);
   if (x.solver != SolverKind::photon) {
     // Every replicate keeps its hit lists (for the next solve of the same geometry), each with its share
     // of the rays per side: about one solution's with all the rays.
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
     const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
-    // Every ray's target while casting, then the inverted lists of at most as many entries. Over R ranks a
-    // rank casts its 1/R of the rays and keeps the lists of its 1/R of the receivers, but while they are
-    // exchanged it holds its rays as (receiver, source) pairs both sent and received: 16 bytes a ray.
+    // Per replicate, every emitted ray's target while casting, then the inverted lists of at most as many
+    // entries beside them (counted as if every ray reached a side: an upper bound); every replicate keeps its
+    // lists, and per slot its offsets and counts. Over R ranks a rank casts its 1/R of the rays and keeps the
+    // lists of its 1/R of the receivers, but while they are exchanged it holds its rays as (receiver, source)
+    // pairs both sent and received: 16 bytes a ray.
     const std::uint64_t r_n = std::uint64_t(ranks().size());
-    const std::uint64_t per_ray = r_n > 1 ? 2 * sizeof(std::uint64_t) : 2 * sizeof(std::uint32_t);
-    e.form_factor_bytes = replicates * ((sides * k + r_n - 1) / r_n * per_ray +
-                                        sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t)));
+    const std::uint64_t emitting = emitting_sides(x.world);
+    const std::uint64_t rays = (emitting * k + r_n - 1) / r_n, list = sizeof(std::uint32_t);
+    const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * 2 * list;
+    e.form_factor_bytes = (replicates - 1) * rays * list + build +
+                          replicates * sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t)) +
+                          patches * 2 * sizeof(std::uint32_t);
     // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles;
     // with replicates, four more for their mean and two for each replicate's exitances, kept for the BRF.
     // Every rank holds them whole, and over several ranks one more to share them through.
     e.solution_bytes = ((replicates > 1 ? 12 + 2 * replicates : 8) + (r_n > 1 ? 1 : 0)) * sides * bands * sizeof(double);
-    e.form_factor_rays = emitting_sides(x.world) * k * replicates;
+    e.form_factor_rays = emitting * k * replicates;
     e.sun_rays = patches * std::uint64_t(one.sun_samples) * replicates;
     e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray
   }

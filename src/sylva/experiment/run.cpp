@@ -290,6 +290,10 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
                 {"diffuse_fraction", light.diffuse_fraction}};
   j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors}, {"sunlit", r.seconds_sun},
                    {"iteration", r.seconds_iteration}, {"brf", res.primary().seconds_brf}, {"total", res.seconds_total}};
+  // What the run held, against the estimate printed before it started (per rank over several ranks): the
+  // process's peak resident memory so far, and Embree's own count of its structures.
+  j["memory"] = {{"estimate_bytes", estimate_run(x).total_bytes()}, {"peak_bytes", peak_memory_bytes()},
+                 {"ray_caster_bytes", x.world.caster().memory_bytes()}};
   j["threads"] = thread_count();
   j["ranks"] = ranks().size();
   j["warnings"] = res.warnings;

@@ -8,6 +8,7 @@
 
 #include <sylva/core/error.hpp>
 #include <sylva/core/parallel.hpp>
+#include <sylva/core/resources.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/raycast/emission.hpp>
 #include <sylva/radiosity/partition.hpp>
@@ -146,9 +147,10 @@ class SideEmitter {
 // a counting sort, sources in increasing order. The receivers are split into ranges, one task each: every
 // task reads all the targets (a stream) and counts and places only its own receivers' rays (the random
 // writes), so the result does not depend on the threads. slot_of maps a target side to its slot.
+// The targets are gone on return.
 template <typename SlotOf>
-void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
-                    std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
+void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
+                    std::vector<std::uint64_t>& offsets, UninitVector<std::uint32_t>& sources) {
   const std::size_t slots = rays.size();
   offsets.assign(slots + 1, 0);
   const std::size_t parts = std::min<std::size_t>(slots, std::size_t(std::max(1, thread_count())));
@@ -177,6 +179,7 @@ void invert_targets(const std::vector<std::uint32_t>& targets, const std::vector
   sources.resize(offsets[slots]);
   std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
   for_each_ray([&](std::uint32_t t, std::size_t s) { sources[fill[t]++] = std::uint32_t(s); });
+  UninitVector<std::uint32_t>().swap(targets);
 }
 
 }  // namespace
@@ -223,7 +226,7 @@ std::uint64_t cast_sides(const RadiativeScene& world, const FormFactorOptions& o
 // The rays of this rank's slots (targets, K per slot, from the rank's first slot on) sent to the ranks that
 // own their receivers, as (receiver slot << 32 | source slot) pairs; what the others sent to this rank
 // comes back.
-std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& part, std::vector<std::uint32_t>& targets,
+std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& part, UninitVector<std::uint32_t>& targets,
                                                           const std::vector<std::uint16_t>& rays, int k) {
   const auto for_each_ray = [&](const auto& op) {
     for (std::size_t s = 2 * part.begin(); s < 2 * part.end(); ++s) {
@@ -242,14 +245,14 @@ std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& 
   for_each_ray([&](std::uint32_t t, std::size_t s) {
     send[std::size_t(blocks.owner(t / 2))].push_back(std::uint64_t(t) << 32 | std::uint64_t(s));
   });
-  std::vector<std::uint32_t>().swap(targets);
+  UninitVector<std::uint32_t>().swap(targets);
   return ranks().exchange(send);
 }
 
 // Per-receiver lists of the received (receiver, source) slot pairs, sources in increasing order as on one
 // rank; offsets over this rank's slots only (from its first slot).
 void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received,
-                     std::vector<std::uint64_t>& offsets, std::vector<std::uint32_t>& sources) {
+                     std::vector<std::uint64_t>& offsets, UninitVector<std::uint32_t>& sources) {
   const std::size_t first = 2 * part.begin(), slots = 2 * part.own_patches();
   offsets.assign(slots + 1, 0);
   for (const auto& from : received)
@@ -296,7 +299,9 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
   for (std::size_t at = 0; at < ff.m_order.size(); ++at) ff.m_position[ff.m_order[at]] = std::uint32_t(at);
   const bool split = partition && partition->distributed();
   const std::size_t first = split ? partition->begin() : 0, last = split ? partition->end() : scene.patch_count();
-  std::vector<std::uint32_t> targets(2 * (last - first) * std::size_t(k));
+  // Uninitialised: the slots of sides that cast no rays (a one-sided soil's back) are never written or read,
+  // and their pages never made resident.
+  UninitVector<std::uint32_t> targets(2 * (last - first) * std::size_t(k));
   std::uint64_t buried = cast_sides(
       world, options, emits, ff.m_order, first, last, [&](std::size_t local) { return targets.data() + local * std::size_t(k); },
       counts, progress);

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include <sylva/core/progress.hpp>
+#include <sylva/core/resources.hpp>
 #include <sylva/radiative/radiative_scene.hpp>
 
 namespace sylva {
@@ -108,7 +109,7 @@ class FormFactors {
   std::vector<std::uint32_t> m_position;   // per patch, its position
   std::vector<std::uint64_t> m_offsets;    // per slot of this rank's (from m_first_slot), and one past the end
   std::size_t m_first_slot = 0;
-  std::vector<std::uint32_t> m_sources;    // source slots
+  UninitVector<std::uint32_t> m_sources;   // source slots
   std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;  // per slot
   std::uint64_t m_total_rays = 0, m_buried = 0, m_exchanged = 0;
   double m_seconds_casting = 0, m_seconds_inversion = 0;

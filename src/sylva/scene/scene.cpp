@@ -366,6 +366,27 @@ void Scene::set_element(Patch& e, const std::array<Vec3, 3>& corners, std::uint3
   e.centroid = (pa + pb + pc) / 3.0;
 }
 
+std::vector<std::uint8_t> Scene::instanced_clouds() const {
+  std::vector<std::uint8_t> ok(m_clouds.size(), 1);
+  for (std::size_t c = 0; c < ok.size(); ++c) {
+    const DiscCloud& cl = m_clouds[c];
+    for (std::size_t k = 1; k < cl.origins.size() && ok[c]; ++k) {
+      const Vec3 shift = cl.origins[k] - cl.origins[0];
+      for (std::uint32_t j = 0; j < cl.leaves; ++j) {
+        const Disc& a = m_discs[cl.first_disc + j];
+        const Disc& b = m_discs[cl.first_disc + k * cl.leaves + j];
+        const double tol = 1e-5 * (1 + length(Vec3(b.centre)));
+        if (length(Vec3(b.centre) - Vec3(a.centre) - shift) > tol || length(Vec3(b.normal) - Vec3(a.normal)) > 1e-6 ||
+            std::abs(b.radius - a.radius) > 1e-6 * a.radius) {
+          ok[c] = 0;
+          break;
+        }
+      }
+    }
+  }
+  return ok;
+}
+
 std::vector<std::uint32_t> Scene::patch_vertices(const Patch& p) const {
   // The patch's own vertices (every patch owns its vertices): its triangles' and its outline's.
   std::vector<std::uint32_t> verts;

@@ -107,6 +107,9 @@ class Scene {
   // Throws InputError for a degenerate leaf (zero radius or normal, non-finite values), naming it.
   std::size_t add_disc_cloud(std::span<const Disc> leaves, std::span<const Vec3> origins, ComponentId component);
   std::span<const DiscCloud> disc_clouds() const { return m_clouds; }
+  // Per cloud, 1 if its instances are still exact copies of its first one (nothing moved or scaled their
+  // leaves since), so that one copy of its geometry can stand for all of them in a ray caster.
+  std::vector<std::uint8_t> instanced_clouds() const;
   std::span<const std::uint32_t> outlines() const { return m_outlines; }
 
   // Total one-sided area of a component, m^2.

@@ -176,30 +176,6 @@ bool count_bytes(void* user, ssize_t bytes, bool) {
   return true;
 }
 
-// The clouds whose instances are still exact copies of their first one (nothing moved or scaled their
-// leaves since), so that one Embree copy can stand for all of them.
-std::vector<std::uint8_t> instanceable(const Scene& s) {
-  std::vector<std::uint8_t> ok(s.disc_clouds().size(), 1);
-  const auto discs = s.discs();
-  for (std::size_t c = 0; c < ok.size(); ++c) {
-    const Scene::DiscCloud& cl = s.disc_clouds()[c];
-    for (std::size_t k = 1; k < cl.origins.size() && ok[c]; ++k) {
-      const Vec3 shift = cl.origins[k] - cl.origins[0];
-      for (std::uint32_t j = 0; j < cl.leaves; ++j) {
-        const Disc& a = discs[cl.first_disc + j];
-        const Disc& b = discs[cl.first_disc + k * cl.leaves + j];
-        const double tol = 1e-5 * (1 + length(Vec3(b.centre)));
-        if (length(Vec3(b.centre) - Vec3(a.centre) - shift) > tol || length(Vec3(b.normal) - Vec3(a.normal)) > 1e-6 ||
-            std::abs(b.radius - a.radius) > 1e-6 * a.radius) {
-          ok[c] = 0;
-          break;
-        }
-      }
-    }
-  }
-  return ok;
-}
-
 // Offsets (i, j), in whole tiles, that bring a box [lo, hi] to overlap the tile.
 template <typename Fn>
 void for_each_image(const Tile& t, const Vec3& lo, const Vec3& hi, Fn&& fn) {
@@ -421,7 +397,7 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
   add_triangles(*c, s);
   if (periodic) add_triangle_images(*c, s);
   // Discs of clouds that are still exact copies go in once, as instances; all others one by one.
-  const std::vector<std::uint8_t> cloud_ok = instanceable(s);
+  const std::vector<std::uint8_t> cloud_ok = s.instanced_clouds();
   add_discs(*c, s, cloud_ok, periodic);
   add_clouds(*c, s, cloud_ok, periodic);
 

@@ -9,10 +9,10 @@
 
 namespace sylva {
 namespace {
-// Embree's structures per primitive it stores (its BVH nodes, its copy of the primitive and its share of the
-// build's arrays), as Embree's own memory count gives them (run.json memory.ray_caster_bytes, docs/performance.md
-// "Where the bytes go"), with a little headroom: triangles of one mesh, oriented discs, and an instance.
-constexpr std::uint64_t bvh_bytes_per_triangle = 64, bvh_bytes_per_disc = 64, bvh_bytes_per_instance = 512;
+// Embree's structures per primitive it stores (its BVH nodes and its copy of the primitive), from Embree's own
+// memory count (run.json memory.ray_caster_bytes; docs/performance.md, "Where a patch's bytes go"): 92.5 bytes a
+// triangle on the 27 m stand, about 64 a disc of the HET04-sized clouds; an instance's node and transform.
+constexpr std::uint64_t bvh_bytes_per_triangle = 96, bvh_bytes_per_disc = 64, bvh_bytes_per_instance = 512;
 
 // Embree's bytes for the scene: an instanced leaf cloud stores its leaves once, and one instance per crown.
 std::uint64_t ray_caster_bytes(const Scene& s) {

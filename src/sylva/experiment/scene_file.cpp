@@ -113,6 +113,30 @@ LeafAngleDistribution read_lad(YamlMap& m, const std::string& key) {
   }
 }
 
+// Nothing may reach below the ground it stands on (a drooping blade tip): such a patch is lifted just above
+// it. Then every plant is measured again. Plant by plant in parallel; returns the patches lifted.
+std::size_t lift_above_ground(Scene& scene, std::vector<PlantReport>& plants, const std::string& leaf_component) {
+  std::vector<std::size_t> lifted_of(plants.size(), 0);
+  parallel_for(plants.size(), [&](std::size_t k) {
+    const PlantReport& r = plants[k];
+    for (PatchId p = r.first_patch; p < r.end_patch; ++p) {
+      double low = 1e300;
+      const Patch& patch = scene.patch(p);
+      if (patch.shape == PatchShape::disc) low = patch.centroid.z;
+      else
+        for (std::uint32_t t = patch.first; t < patch.first + patch.count; ++t)
+          for (auto v : scene.triangles()[t].v) low = std::min(low, double(scene.vertices()[v].z));
+      if (low < r.base.z - 1e-3) {
+        const double up = r.base.z - low + 1e-3;
+        scene.map_patch(p, [&](const Vec3& x) { return Vec3{x.x, x.y, x.z + up}; });
+        ++lifted_of[k];
+      }
+    }
+    measure_plant(scene, plants[k], leaf_component);
+  }, 1);
+  return std::accumulate(lifted_of.begin(), lifted_of.end(), std::size_t(0));
+}
+
 // One `plants:` entry: a kind of plant, where they stand and the structure they must have.
 void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::string& default_model) {
   PlantSpec spec;
@@ -200,27 +224,7 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
     // less than a leaf's length).
     impose_lai(scene, leaves, *lai, pivots());
   }
-  // Nothing may reach below the ground it stands on (a drooping blade tip): such a patch is lifted just
-  // above it, and counted.
-  std::vector<std::size_t> lifted_of(kind.plants.size(), 0);
-  parallel_for(kind.plants.size(), [&](std::size_t k) {
-    const PlantReport& r = kind.plants[k];
-    for (PatchId p = r.first_patch; p < r.end_patch; ++p) {
-      double low = 1e300;
-      const Patch& patch = scene.patch(p);
-      if (patch.shape == PatchShape::disc) low = patch.centroid.z;
-      else
-        for (std::uint32_t t = patch.first; t < patch.first + patch.count; ++t)
-          for (auto v : scene.triangles()[t].v) low = std::min(low, double(scene.vertices()[v].z));
-      if (low < r.base.z - 1e-3) {
-        const double up = r.base.z - low + 1e-3;
-        scene.map_patch(p, [&](const Vec3& x) { return Vec3{x.x, x.y, x.z + up}; });
-        ++lifted_of[k];
-      }
-    }
-    measure_plant(scene, kind.plants[k], spec.leaf_component);
-  }, 1);
-  const std::size_t lifted = std::accumulate(lifted_of.begin(), lifted_of.end(), std::size_t(0));
+  const std::size_t lifted = lift_above_ground(scene, kind.plants, spec.leaf_component);
   if (std::find(report.leaf_components.begin(), report.leaf_components.end(), spec.leaf_component) == report.leaf_components.end())
     report.leaf_components.push_back(spec.leaf_component);
   double kind_area = 0;

@@ -11,6 +11,7 @@
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/error.hpp>
+#include <sylva/core/parallel.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
 #include <sylva/experiment/scene_file.hpp>
@@ -62,6 +63,29 @@ TEST(PlantScene, AspenLaiOnA27mTileIsWithinHalfAPercent) {
     impose_lai(s, leaves, lai, pivots);
     EXPECT_NEAR(s.area_index(leaf), lai, 0.005 * lai) << lai;
   }
+}
+
+TEST(PlantScene, StructureControlDoesNotDependOnTheThreads) {
+  // LAD and LAI imposed and crowns fitted leaf by leaf and plant by plant in parallel: every vertex and every
+  // patch record the same, bit for bit, on one thread and on two.
+  const std::string text = aspen(6.0, 5, 2.0, ", lad: planophile") +
+                           "  understory:\n    - {model: grass, density: 40, seed: 5, lai: 0.3, lad: erectophile}\n";
+  set_thread_count(1);
+  const Scene one = scene_of(text);
+  set_thread_count(2);
+  const Scene two = scene_of(text);
+  set_thread_count(0);
+  ASSERT_EQ(one.patch_count(), two.patch_count());
+  ASSERT_EQ(one.vertices().size(), two.vertices().size());
+  for (std::size_t v = 0; v < one.vertices().size(); ++v) {
+    const Vec3f a = one.vertices()[v], b = two.vertices()[v];
+    ASSERT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z) << "vertex " << v;
+  }
+  for (PatchId p = 0; p < one.patch_count(); ++p) {
+    ASSERT_EQ(one.patch(p).area, two.patch(p).area) << p;
+    ASSERT_EQ(one.patch(p).normal, two.patch(p).normal) << p;
+  }
+  EXPECT_NEAR(one.area_index(*one.find_component("leaf")), 2.0, 0.005 * 2.0);
 }
 
 TEST(PlantScene, AspenAndGrassLaiPerComponentAndTotal) {

@@ -60,14 +60,13 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
                   s.outlines().size() * sizeof(std::uint32_t) + ray_caster_bytes(s);
   if (x.solver != SolverKind::photon) {
-    // Every replicate keeps its hit lists (for the next solve of the same geometry), each with its share
-    // of the rays per side: about one solution's with all the rays.
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
     const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
-    // Per replicate, every emitted ray's target while casting, then the inverted lists of at most as many
-    // entries beside them (counted as if every ray reached a side: an upper bound); every replicate keeps its
-    // lists, and per slot its offsets and counts. Over R ranks a rank casts its 1/R of the rays and keeps the
+    // Per replicate (each with its share of the rays per side), every emitted ray's target while casting, then
+    // the inverted lists of at most as many entries beside them (counted as if every ray reached a side: an
+    // upper bound); every replicate keeps its lists for the next solve of the same geometry, and per slot its
+    // offsets and counts. Over R ranks a rank casts its 1/R of the rays and keeps the
     // lists of its 1/R of the receivers, but while they are exchanged it holds its rays as (receiver, source)
     // pairs both sent and received: 16 bytes a ray.
     const std::uint64_t r_n = std::uint64_t(ranks().size());

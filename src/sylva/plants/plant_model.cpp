@@ -168,8 +168,8 @@ void measure_plant(const Scene& scene, PlantReport& r, const std::string& leaf_c
       fn(patch.centroid);
       return;
     }
-    for (std::uint32_t t = patch.first; t < patch.first + patch.count; ++t)
-      for (auto v : scene.triangles()[t].v) fn(Vec3(scene.vertices()[v]));
+    for (std::uint32_t k = 0; k < patch.count; ++k)
+      for (const Vec3& v : scene.triangle_corners(p, k)) fn(v);
   };
   for (PatchId p = r.first_patch; p < r.end_patch; ++p) {
     const bool is_leaf = leaf && scene.patch(p).component == *leaf;

@@ -48,7 +48,8 @@ ElementMap make_elements(Scene& scene, double size_m, const std::function<bool(P
   ElementMap map = ElementMap::identity(scene.patch_count());
   if (!(size_m > 0)) return map;
   const double max_area = size_m * size_m;
-  const auto splits = [&](std::size_t i) { return !may_split || may_split(PatchId(i)); };
+  // A patch of a repeated group (a planted copy of a tree) keeps its size: its geometry is shared.
+  const auto splits = [&](std::size_t i) { return !scene.copy_of(PatchId(i)) && (!may_split || may_split(PatchId(i))); };
   std::uint64_t total = 0;
   for (std::size_t i = 0; i < map.patches; ++i) total += splits(i) ? elements_of(scene, scene.patch(PatchId(i)), max_area) : 1;
   if (total > max_elements)

@@ -290,19 +290,16 @@ namespace {
 
 // Faces of a patch as vertex loops (what both writers emit).
 template <typename Emit>
-void for_each_face(const Scene& scene, const Patch& p, int disc_segments, Emit&& emit) {
+void for_each_face(const Scene& scene, PatchId id, int disc_segments, Emit&& emit) {
+  const Patch& p = scene.patch(id);
   if (p.shape == PatchShape::disc) {
     emit(disc_polygon(scene.discs()[p.first], disc_segments));
   } else if (p.shape == PatchShape::polygon) {
-    std::vector<Vec3> loop;
-    for (std::uint32_t i = 0; i < p.outline_count; ++i)
-      loop.push_back(Vec3(scene.vertices()[scene.outlines()[p.outline_first + i]]));
-    emit(loop);
+    emit(scene.outline(id));
   } else {
-    for (std::uint32_t t = p.first; t < p.first + p.count; ++t) {
-      const auto& tri = scene.triangles()[t];
-      emit(std::vector<Vec3>{Vec3(scene.vertices()[tri.v[0]]), Vec3(scene.vertices()[tri.v[1]]),
-                             Vec3(scene.vertices()[tri.v[2]])});
+    for (std::uint32_t k = 0; k < p.count; ++k) {
+      const auto c = scene.triangle_corners(id, k);
+      emit(std::vector<Vec3>(c.begin(), c.end()));
     }
   }
 }
@@ -329,7 +326,8 @@ void write_obj(const Scene& scene, const std::filesystem::path& path, const Mesh
   std::string buf;
   std::size_t next_vertex = 1;
   int current = -1;
-  for (const Patch& p : scene.patches()) {
+  for (std::size_t id = 0; id < scene.patch_count(); ++id) {
+    const Patch& p = scene.patch(PatchId(id));
     if (int(p.component) != current) {
       current = p.component;
       const auto& name = scene.component_name(p.component);
@@ -344,7 +342,7 @@ void write_obj(const Scene& scene, const std::filesystem::path& path, const Mesh
       put_coordinate(buf += ' ', c.z, true);  // z is not moved
       out << buf << fmt::format(" {:.9g} {:.9g} {:.9g} {:.9g}\n", d.normal.x, d.normal.y, d.normal.z, d.radius);
     }
-    for_each_face(scene, p, options.disc_segments, [&](const std::vector<Vec3>& loop) {
+    for_each_face(scene, PatchId(id), options.disc_segments, [&](const std::vector<Vec3>& loop) {
       buf.clear();
       for (const Vec3& v : loop) {
         const Vec3 w = scene.to_world(v);
@@ -422,8 +420,8 @@ void write_ply_header(const Scene& scene, std::ostream& out, bool binary, std::s
 // Floats where the local frame is the user's, else doubles of the user's frame (write_ply_header).
 void write_ply_vertices(const Scene& scene, int disc_segments, bool binary, BufferedWriter& w) {
   const bool same = scene.origin() == Vec3{};
-  for (const Patch& p : scene.patches())
-    for_each_face(scene, p, disc_segments, [&](const std::vector<Vec3>& loop) {
+  for (std::size_t id = 0; id < scene.patch_count(); ++id)
+    for_each_face(scene, PatchId(id), disc_segments, [&](const std::vector<Vec3>& loop) {
       for (const Vec3& v : loop) {
         if (!same) {
           const Vec3 d = scene.to_world(v);
@@ -452,7 +450,7 @@ void write_ply_faces(const Scene& scene, int disc_segments, bool binary, std::sp
   for (std::size_t id = 0; id < scene.patch_count(); ++id) {
     const Patch& p = scene.patch(PatchId(id));
     for (std::size_t a = 0; a < attributes.size(); ++a) values[a] = attributes[a].value(PatchId(id));
-    for_each_face(scene, p, disc_segments, [&](const std::vector<Vec3>& loop) {
+    for_each_face(scene, PatchId(id), disc_segments, [&](const std::vector<Vec3>& loop) {
       if (loop.size() > 255) throw InternalError("a PLY face has more than 255 vertices");
       if (binary) {
         w.binary(std::uint8_t(loop.size()));

@@ -48,6 +48,10 @@ struct Patch {
   // an open end, where it is absorbed: RadiativeScene::optics_of gives such a patch a black back that
   // casts no ray (ComponentOptics::interior_backed; a translucent tube keeps both sides).
   bool back_interior = false;
+  // 0 for a patch whose geometry is its own. A patch of a repeated group (Scene::add_copies), the
+  // prototype's or a copy's: 1 + the index of its copy in Scene::copies(). A copy's `first`, `count` and
+  // outline are its prototype's: its geometry is theirs moved by the copy's placement.
+  std::uint32_t copy = 0;
 
   bool planar() const { return shape != PatchShape::mesh; }
 };

@@ -7,6 +7,7 @@
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/error.hpp>
+#include <sylva/core/parallel.hpp>
 #include <sylva/core/sampling.hpp>
 
 namespace sylva {
@@ -51,9 +52,13 @@ void Scene::set_tile(const Tile& tile) {
 void Scene::move_geometry(const Vec3& d, std::size_t first_vertex, std::size_t first_disc, std::size_t first_patch) {
   for (std::size_t i = first_vertex; i < m_vertices.size(); ++i) m_vertices[i] = Vec3f(Vec3(m_vertices[i]) + d);
   for (std::size_t i = first_disc; i < m_discs.size(); ++i) m_discs[i].centre = Vec3f(Vec3(m_discs[i].centre) + d);
+  // A copy keeps its place relative to its prototype: x -> R x + t becomes x + d -> R x + t + d.
+  for (Copy& c : m_copies)
+    if (!c.identity && m_groups[c.group].first >= first_patch) c.placement.shift += d - c.placement.rotation * d;
   for (std::size_t i = first_patch; i < m_patches.size(); ++i) {
     Patch& p = m_patches[i];
     if (p.shape == PatchShape::disc) p.centroid = Vec3(m_discs[p.first].centre);
+    else if (p.copy && !m_copies[p.copy - 1].identity) place_copy_patch(PatchId(i));  // after its prototype
     else refresh_patch(p);
   }
   if (first_disc == 0)
@@ -262,6 +267,7 @@ PatchId Scene::add_mesh(std::span<const Vec3> vertices, std::span<const std::arr
 
 void Scene::transform_patch(PatchId id, const Mat3& rot, const Vec3& pivot, double scale) {
   if (!(scale > 0) || !std::isfinite(scale)) throw InputError(fmt::format("patch scale {} is not positive", scale));
+  check_own_geometry(id, "moved");
   Patch& p = m_patches.at(id);
   auto move = [&](const Vec3& x) { return pivot + (rot * (x - pivot)) * scale; };
   if (p.shape == PatchShape::disc) {
@@ -280,6 +286,7 @@ void Scene::transform_patch(PatchId id, const Mat3& rot, const Vec3& pivot, doub
 }
 
 void Scene::flip_patch(PatchId id) {
+  check_own_geometry(id, "turned over");
   Patch& p = m_patches.at(id);
   if (p.back_interior)
     throw InputError(fmt::format("patch {} is a side of a closed solid (an internode): its front must face out", id));
@@ -321,6 +328,7 @@ void subdivide(const Vec3& a, const Vec3& b, const Vec3& c, int n, std::vector<s
 std::size_t Scene::split_patch(PatchId id, double max_area) {
   const Patch parent = m_patches.at(id);
   if (parent.shape != PatchShape::polygon || !(max_area > 0) || parent.area <= max_area) return 0;
+  check_own_geometry(id, "split");
   std::vector<std::array<Vec3, 3>> parts;
   for (std::uint32_t t = parent.first; t < parent.first + parent.count; ++t) {
     const auto& tri = m_triangles[t];
@@ -444,11 +452,25 @@ void Scene::append(const Scene& other) {
     m_discs.push_back(d);
   }
   for (auto o : other.m_outlines) m_outlines.push_back(o + vbase);
+  const auto cbase = std::uint32_t(m_copies.size()), gbase = std::uint32_t(m_groups.size());
   for (Patch p : other.m_patches) {
     p.component = cmap[p.component];
     p.first += p.shape == PatchShape::disc ? dbase : tbase;
     p.outline_first += obase;
+    if (p.copy) p.copy += cbase;
     m_patches.push_back(p);
+  }
+  for (CopyGroup g : other.m_groups) {
+    g.first += pbase;
+    g.first_triangle += tbase;
+    g.first_copy += cbase;
+    for (std::uint32_t& v : g.vertices) v += vbase;
+    m_groups.push_back(std::move(g));
+  }
+  for (Copy c : other.m_copies) {
+    c.first += pbase;
+    c.group += gbase;
+    m_copies.push_back(c);
   }
   if (other.m_origin != m_origin) move_geometry(other.m_origin - m_origin, vbase, dbase, pbase);
 }
@@ -471,6 +493,14 @@ Bounds Scene::bounds() const {
     b.extend(c - e);
     b.extend(c + e);
   }
+  // The copies' vertices, placed (the prototypes' are among the scene's own above).
+  std::vector<Bounds> of_copy(m_copies.size());
+  parallel_for_chunks(m_copies.size(), 16, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t c = begin; c < end; ++c)
+      if (!m_copies[c].identity)
+        for (std::uint32_t v : m_groups[m_copies[c].group].vertices) of_copy[c].extend(m_copies[c].placement.apply(Vec3(m_vertices[v])));
+  });
+  for (const Bounds& cb : of_copy) b.extend(cb);
   return b;
 }
 
@@ -524,6 +554,118 @@ void Scene::sample_points(PatchId id, std::span<const Point2> uv, std::span<Surf
     sp.normal = Vec3(m_triangle_normals[t]);
     sp.triangle = t;
   }
+  if (const Copy* c = copy_of(id); c && !c->identity)
+    for (SurfacePoint& sp : out) {
+      sp.position = c->placement.apply(sp.position);
+      sp.normal = c->placement.rotation * sp.normal;
+    }
+}
+
+void Scene::check_own_geometry(PatchId id, const char* what) const {
+  const Copy* c = copy_of(id);
+  if (!c) return;
+  throw InputError(fmt::format("patch {} is {} of a repeated group (placed {} times, its geometry stored once): it cannot be {} "
+                               "on its own; change the prototype before it is repeated",
+                               id, c->identity ? "in the prototype" : "a copy", m_groups[c->group].copies, what));
+}
+
+void Scene::place_copy_patch(PatchId id) {
+  Patch& p = m_patches[id];
+  const Copy& c = m_copies[p.copy - 1];
+  const Patch& proto = m_patches[m_groups[c.group].first + (id - c.first)];
+  p.area = proto.area;
+  p.normal = normalize(c.placement.rotation * proto.normal);
+  p.centroid = c.placement.apply(proto.centroid);
+}
+
+namespace {
+
+// InputError unless `pl` is a rigid placement: a proper rotation (orthonormal, det +1) and a finite shift.
+void check_placement(const Scene::Placement& pl, std::size_t index) {
+  const Mat3& r = pl.rotation;
+  double worst = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double dot_ij = 0;
+      for (int k = 0; k < 3; ++k) dot_ij += r.m[k][i] * r.m[k][j];
+      worst = std::max(worst, std::abs(dot_ij - (i == j ? 1.0 : 0.0)));
+    }
+  const double det = r.m[0][0] * (r.m[1][1] * r.m[2][2] - r.m[1][2] * r.m[2][1]) -
+                     r.m[0][1] * (r.m[1][0] * r.m[2][2] - r.m[1][2] * r.m[2][0]) +
+                     r.m[0][2] * (r.m[1][0] * r.m[2][1] - r.m[1][1] * r.m[2][0]);
+  if (!(worst < 1e-9) || !(det > 0))
+    throw InputError(fmt::format("placement {}: its matrix is no rotation (columns off orthonormal by {:.3g}, determinant {:.6g})",
+                                 index + 1, worst, det));
+  if (!is_finite(pl.shift))
+    throw InputError(fmt::format("placement {}: shift ({}, {}, {}) m is not finite", index + 1, pl.shift.x, pl.shift.y, pl.shift.z));
+}
+
+}  // namespace
+
+std::size_t Scene::add_copies(PatchId first, std::uint32_t count, std::span<const Placement> placements) {
+  if (count == 0 || std::size_t(first) + count > m_patches.size())
+    throw InputError(fmt::format("patches [{}, {}) to repeat: the scene has {} patches", first, std::size_t(first) + count,
+                                 m_patches.size()));
+  CopyGroup g;
+  g.first = first;
+  g.count = count;
+  g.first_triangle = m_patches[first].first;
+  for (PatchId id = first; id < first + count; ++id) {
+    const Patch& p = m_patches[id];
+    if (p.shape == PatchShape::disc)
+      throw InputError(fmt::format("patch {} to repeat is a disc: repeat disc leaves as a leaf cloud (add_disc_cloud)", id));
+    if (p.copy) throw InputError(fmt::format("patch {} to repeat is already in a repeated group", id));
+    if (p.first != g.first_triangle + g.triangles)
+      throw InputError(fmt::format("patch {} to repeat does not follow the previous one's triangles (a split patch?)", id));
+    g.triangles += p.count;
+  }
+  for (std::size_t i = 0; i < placements.size(); ++i) check_placement(placements[i], i);
+  if (m_patches.size() + std::size_t(count) * placements.size() >= std::size_t(no_patch) - 1)
+    throw LimitError(fmt::format("{} copies of {} patches exceed the 32-bit patch ids", placements.size(), count));
+  for (std::uint32_t t = g.first_triangle; t < g.first_triangle + g.triangles; ++t)
+    for (std::uint32_t v : m_triangles[t].v) g.vertices.push_back(v);
+  std::sort(g.vertices.begin(), g.vertices.end());
+  g.vertices.erase(std::unique(g.vertices.begin(), g.vertices.end()), g.vertices.end());
+  const auto group = std::uint32_t(m_groups.size());
+  g.first_copy = std::uint32_t(m_copies.size());
+  g.copies = std::uint32_t(placements.size() + 1);
+  m_copies.push_back({Placement{}, first, group, true});
+  for (PatchId id = first; id < first + count; ++id) m_patches[id].copy = g.first_copy + 1;
+  m_groups.push_back(std::move(g));  // before the copies' records, which read it
+  m_patches.reserve(m_patches.size() + std::size_t(count) * placements.size());
+  for (const Placement& pl : placements) {
+    const auto copy = std::uint32_t(m_copies.size());
+    m_copies.push_back({pl, PatchId(m_patches.size()), group, false});
+    for (PatchId id = first; id < first + count; ++id) {
+      Patch p = m_patches[id];
+      p.copy = copy + 1;
+      if (pl.plant != no_index) p.organ.plant = pl.plant;
+      m_patches.push_back(p);
+      place_copy_patch(PatchId(m_patches.size() - 1));
+    }
+  }
+  return group;
+}
+
+std::array<Vec3, 3> Scene::triangle_corners(PatchId id, std::uint32_t k) const {
+  const Patch& p = m_patches[id];
+  SYLVA_CHECK(p.shape != PatchShape::disc && k < p.count, "triangle {} of patch {} ({} triangles)", k, id, p.count);
+  const Triangle& t = m_triangles[p.first + k];
+  std::array<Vec3, 3> c{Vec3(m_vertices[t.v[0]]), Vec3(m_vertices[t.v[1]]), Vec3(m_vertices[t.v[2]])};
+  if (const Copy* cp = copy_of(id); cp && !cp->identity)
+    for (Vec3& x : c) x = cp->placement.apply(x);
+  return c;
+}
+
+std::vector<Vec3> Scene::outline(PatchId id) const {
+  const Patch& p = m_patches[id];
+  std::vector<Vec3> loop(p.outline_count);
+  const Copy* cp = copy_of(id);
+  for (std::uint32_t i = 0; i < p.outline_count; ++i) {
+    loop[i] = Vec3(m_vertices[m_outlines[p.outline_first + i]]);
+    if (cp && !cp->identity) loop[i] = cp->placement.apply(loop[i]);
+  }
+  return loop;
 }
 
 std::vector<std::array<std::uint32_t, 3>> triangulate_polygon(std::span<const Vec3> loop, const Vec3& normal) {

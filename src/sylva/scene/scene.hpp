@@ -112,6 +112,51 @@ class Scene {
   std::vector<std::uint8_t> instanced_clouds() const;
   std::span<const std::uint32_t> outlines() const { return m_outlines; }
 
+  // A rigid placement in the local frame: x -> rotation * x + shift (m; rotation orthonormal, det +1).
+  // `plant`, when set, is the organ plant index the placed patches take.
+  struct Placement {
+    Mat3 rotation;
+    Vec3 shift;
+    std::uint32_t plant = no_index;
+    Vec3 apply(const Vec3& x) const { return rotation * x + shift; }
+  };
+  // A group of patches repeated at several places, as a grown tree planted many times. Its prototype is
+  // the patches [first, first + count), whose triangles [first_triangle, first_triangle + triangles) and
+  // vertices the scene stores; each copy is `count` patches of their own (own area, normal, centroid and
+  // radiosity) whose geometry is the prototype's moved rigidly. Ray casting holds the prototype once and
+  // instances it. The prototype is the group's copy 0 (identity placement).
+  struct CopyGroup {
+    PatchId first = 0;
+    std::uint32_t count = 0;
+    std::uint32_t first_triangle = 0, triangles = 0;
+    std::uint32_t first_copy = 0, copies = 0;  // in copies(), the prototype's included
+    std::vector<std::uint32_t> vertices;       // the prototype's vertex indices, sorted
+  };
+  struct Copy {
+    Placement placement;
+    PatchId first = 0;          // the copy's first patch (count consecutive patches)
+    std::uint32_t group = 0;
+    bool identity = false;      // the prototype itself
+  };
+  // Repeats the patches [first, first + count) at each placement (taken relative to where they stand),
+  // appending count patches per placement, in the order of the prototype's; returns the group's index.
+  // The prototype's patches must be polygons or meshes with triangles of their own, in no other group.
+  // From then on no patch of the group may be moved, turned over or split (InputError). Throws InputError
+  // for a rotation that is not one or a non-finite shift, naming the placement; LimitError past 32-bit ids.
+  std::size_t add_copies(PatchId first, std::uint32_t count, std::span<const Placement> placements);
+  std::span<const CopyGroup> copy_groups() const { return m_groups; }
+  std::span<const Copy> copies() const { return m_copies; }
+  // The copy a patch belongs to, or nullptr for a patch whose geometry is its own.
+  const Copy* copy_of(PatchId id) const {
+    const std::uint32_t c = m_patches[id].copy;
+    return c ? &m_copies[c - 1] : nullptr;
+  }
+  // Triangle k (0 <= k < patch(id).count) of a polygon or mesh patch, placed: its corners in the local
+  // frame (m), counter-clockwise from the front. The way to read a patch's geometry that holds for copies.
+  std::array<Vec3, 3> triangle_corners(PatchId id, std::uint32_t k) const;
+  // The outline of a polygon patch, placed (m, local frame).
+  std::vector<Vec3> outline(PatchId id) const;
+
   // Total one-sided area of a component, m^2.
   double area(ComponentId component) const;
   // One-sided area of a component per unit tile area (the LAI of a leaf component).
@@ -138,6 +183,10 @@ class Scene {
 
   // Moves the geometry from index `first` of each array by d (m): a change of local frame.
   void move_geometry(const Vec3& d, std::size_t first_vertex, std::size_t first_disc, std::size_t first_patch);
+  // Throws InputError if the patch belongs to a repeated group: `what` is the change refused.
+  void check_own_geometry(PatchId id, const char* what) const;
+  // A copy's patch record from its prototype's.
+  void place_copy_patch(PatchId id);
 
   Tile m_tile, m_world_tile;
   Vec3 m_origin;
@@ -150,10 +199,13 @@ class Scene {
   std::vector<Disc> m_discs;
   std::vector<DiscCloud> m_clouds;
   std::vector<std::uint32_t> m_outlines;
+  std::vector<CopyGroup> m_groups;
+  std::vector<Copy> m_copies;
 };
 
 template <typename Fn>
 void Scene::map_patch(PatchId id, Fn&& f) {
+  check_own_geometry(id, "moved");
   Patch& p = m_patches.at(id);
   if (p.shape == PatchShape::disc) {
     Disc& d = m_discs[p.first];

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -16,7 +17,7 @@ namespace sylva::embree {
 namespace {
 
 constexpr unsigned geom_triangles = 0, geom_ghost_triangles = 1, geom_discs = 2, geom_ghost_discs = 3;
-constexpr unsigned geom_first_instance = 4;  // then one Embree instance per leaf-cloud instance and image
+constexpr unsigned geom_first_instance = 4;  // then one Embree instance per leaf-cloud instance or copy, and image
 
 // An image of a primitive in a neighbouring tile: which primitive, and by how many tiles it is shifted.
 struct Ghost {
@@ -24,10 +25,12 @@ struct Ghost {
   std::int16_t dx, dy;
 };
 
-// An instance of a leaf cloud (or its image in a neighbouring tile): its first disc, and the shift.
-struct CloudInstance {
-  std::uint32_t first_disc;
+// An instance of a leaf cloud, or a copy of a repeated group of patches (Scene::copies), or its image in
+// a neighbouring tile: the cloud instance's first disc or the copy's index, and the shift in tiles.
+struct Instance {
+  std::uint32_t first;
   std::int16_t dx, dy;
+  bool copy;
 };
 
 // Intersection context carrying the exclusion; Embree passes it to the filter below.
@@ -49,8 +52,11 @@ struct Caster final : SegmentCaster {
   const Scene* source = nullptr;
   std::vector<Ghost> ghost_triangles, ghost_discs;
   std::vector<std::uint32_t> flat_discs;      // disc of each primitive of geom_discs
-  std::vector<CloudInstance> cloud_instances; // by Embree geometry id - geom_first_instance
-  std::vector<RTCScene> cloud_scenes;
+  // Triangle of each primitive of geom_triangles, when the repeated groups' triangles are left out of it
+  // (empty: primitive i is triangle i).
+  std::vector<std::uint32_t> flat_triangles;
+  std::vector<Instance> instances;            // by Embree geometry id - geom_first_instance
+  std::vector<RTCScene> cloud_scenes;         // the leaf clouds' and the repeated groups' own scenes
   std::atomic<std::int64_t> embree_bytes{0};
   // Compact copies of what a hit needs, so that resolving one costs one small random read.
   std::vector<PatchId> triangle_patch, disc_patch;
@@ -72,16 +78,23 @@ struct Caster final : SegmentCaster {
   void resolve(unsigned inst, unsigned geom, unsigned prim, SegmentHit& h, int& dx, int& dy) const {
     dx = dy = 0;
     if (inst != RTC_INVALID_GEOMETRY_ID) {
-      const CloudInstance& ci = cloud_instances[inst - geom_first_instance];
-      h.disc = ci.first_disc + prim;
-      dx = ci.dx;
-      dy = ci.dy;
-      h.patch = disc_patch[h.disc];
+      const Instance& in = instances[inst - geom_first_instance];
+      dx = in.dx;
+      dy = in.dy;
+      if (in.copy) {
+        const Scene::Copy& c = source->copies()[in.first];
+        const Scene::CopyGroup& g = source->copy_groups()[c.group];
+        h.triangle = g.first_triangle + prim;
+        h.patch = c.first + (triangle_patch[h.triangle] - g.first);
+      } else {
+        h.disc = in.first + prim;
+        h.patch = disc_patch[h.disc];
+      }
       return;
     }
     switch (geom) {
       case geom_triangles:
-        h.triangle = prim;
+        h.triangle = flat_triangles.empty() ? prim : flat_triangles[prim];
         break;
       case geom_ghost_triangles:
         h.triangle = ghost_triangles[prim].source;
@@ -156,6 +169,11 @@ struct Caster final : SegmentCaster {
     hit.t = rh.ray.tfar;
     hit.ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};  // Embree: cross(v1 - v0, v2 - v0), or the disc's normal
     resolve(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, hit, hit.dx, hit.dy);
+    // An instance's normal comes in the frame of its prototype.
+    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
+      const Instance& in = instances[rh.hit.instID[0] - geom_first_instance];
+      if (in.copy) hit.ng = Vec3f(source->copies()[in.first].placement.rotation * Vec3(hit.ng));
+    }
     return true;
   }
 
@@ -209,11 +227,23 @@ void attach(Caster& c, RTCGeometry g, unsigned id) {
   c.check("building geometry");
 }
 
-// The scene's triangles as one mesh sharing the scene's vertices.
-void add_triangles(Caster& c, const Scene& s) {
+// Per triangle, 1 if it belongs to a repeated group's prototype (ray cast as instances, not one by one).
+std::vector<std::uint8_t> grouped_triangles(const Scene& s) {
+  std::vector<std::uint8_t> in_group(s.copy_groups().empty() ? 0 : s.triangles().size(), 0);
+  for (const Scene::CopyGroup& g : s.copy_groups())
+    std::fill_n(in_group.begin() + g.first_triangle, g.triangles, std::uint8_t(1));
+  return in_group;
+}
+
+// The scene's triangles outside repeated groups, as one mesh sharing the scene's vertices.
+void add_triangles(Caster& c, const Scene& s, const std::vector<std::uint8_t>& in_group) {
   const auto verts = s.vertices();
   const auto tris = s.triangles();
-  if (tris.empty()) return;
+  if (!in_group.empty())
+    for (std::uint32_t t = 0; t < tris.size(); ++t)
+      if (!in_group[t]) c.flat_triangles.push_back(t);
+  const std::size_t n = in_group.empty() ? tris.size() : c.flat_triangles.size();
+  if (n == 0) return;
   RTCGeometry g = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(
       rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), verts.size()));
@@ -223,20 +253,21 @@ void add_triangles(Caster& c, const Scene& s) {
     vb[3 * i + 2] = verts[i].z;
   }
   auto* ib = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tris.size()));
-  for (std::size_t i = 0; i < tris.size(); ++i)
-    for (int k = 0; k < 3; ++k) ib[3 * i + k] = tris[i].v[k];
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) ib[3 * i + k] = tris[in_group.empty() ? i : c.flat_triangles[i]].v[k];
   attach(c, g, geom_triangles);
-  c.primitives += tris.size();
+  c.primitives += n;
 }
 
 // The images, in the neighbouring tiles, of the triangles that cross the tile walls: a mesh of their own
 // vertices, shifted by whole tiles.
-void add_triangle_images(Caster& c, const Scene& s) {
+void add_triangle_images(Caster& c, const Scene& s, const std::vector<std::uint8_t>& in_group) {
   const Tile& tile = s.tile();
   const auto verts = s.vertices();
   const auto tris = s.triangles();
   for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    if (!in_group.empty() && in_group[t]) continue;
     Vec3 lo(verts[tris[t].v[0]]), hi = lo;
     for (int k = 1; k < 3; ++k) {
       lo = min(lo, Vec3(verts[tris[t].v[k]]));
@@ -334,7 +365,7 @@ void add_discs(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud
 void add_clouds(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud_ok, bool periodic) {
   const Tile& tile = s.tile();
   const auto discs = s.discs();
-  unsigned next_geom = geom_first_instance;
+  unsigned next_geom = geom_first_instance + unsigned(c.instances.size());
   for (std::size_t k = 0; k < cloud_ok.size(); ++k) {
     if (!cloud_ok[k]) continue;
     const Scene::DiscCloud& cl = s.disc_clouds()[k];
@@ -367,11 +398,76 @@ void add_clouds(Caster& c, const Scene& s, const std::vector<std::uint8_t>& clou
                                float(at.z)};
         rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
         attach(c, inst, next_geom++);
-        c.cloud_instances.push_back({cl.first_disc + std::uint32_t(m) * cl.leaves, std::int16_t(i), std::int16_t(j)});
+        c.instances.push_back({cl.first_disc + std::uint32_t(m) * cl.leaves, std::int16_t(i), std::int16_t(j), false});
         c.primitives += cl.leaves;
       };
       place(0, 0);
       if (periodic) for_each_image(tile, lo + at, hi + at, place);
+    }
+  }
+}
+
+// One Embree scene of a repeated group's prototype triangles, in the frame they are stored in, and the
+// prototype's box there.
+RTCScene group_scene(Caster& c, const Scene& s, const Scene::CopyGroup& g, Bounds& box) {
+  const auto verts = s.vertices();
+  RTCScene gs = rtcNewScene(c.device);
+  rtcSetSceneFlags(gs, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+  rtcSetSceneBuildQuality(gs, RTC_BUILD_QUALITY_HIGH);
+  c.cloud_scenes.push_back(gs);
+  RTCGeometry geom = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                         g.vertices.size()));
+  for (std::size_t i = 0; i < g.vertices.size(); ++i) {
+    const Vec3f& v = verts[g.vertices[i]];
+    vb[3 * i] = v.x;
+    vb[3 * i + 1] = v.y;
+    vb[3 * i + 2] = v.z;
+    box.extend(Vec3(v));
+  }
+  auto* ib = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), g.triangles));
+  for (std::uint32_t t = 0; t < g.triangles; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = s.triangles()[g.first_triangle + t].v[k];
+      ib[3 * t + k] = unsigned(std::lower_bound(g.vertices.begin(), g.vertices.end(), v) - g.vertices.begin());
+    }
+  rtcCommitGeometry(geom);
+  rtcAttachGeometryByID(gs, geom, 0);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(gs);
+  c.check("building a repeated group");
+  return gs;
+}
+
+// Each repeated group: its prototype's triangles once, instanced at every copy (the prototype's own place
+// included) and, in a periodic scene, at the images of the copies that cross the tile walls.
+void add_copies(Caster& c, const Scene& s, bool periodic) {
+  const Tile& tile = s.tile();
+  unsigned next_geom = geom_first_instance + unsigned(c.instances.size());
+  for (const Scene::CopyGroup& g : s.copy_groups()) {
+    Bounds box;
+    RTCScene gs = group_scene(c, s, g, box);
+    for (std::uint32_t m = g.first_copy; m < g.first_copy + g.copies; ++m) {
+      const Scene::Placement& pl = s.copies()[m].placement;
+      Bounds placed;  // the prototype's box, placed: a box around the copy
+      for (int corner = 0; corner < 8; ++corner)
+        placed.extend(pl.apply({corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y, corner & 4 ? box.hi.z : box.lo.z}));
+      auto place = [&](int i, int j) {
+        RTCGeometry inst = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(inst, gs);
+        const Mat3& r = pl.rotation;
+        // Column-major 3x4 affine map: the rotation's columns, then the shift (and the image's).
+        const float xfm[12] = {float(r.m[0][0]), float(r.m[1][0]), float(r.m[2][0]), float(r.m[0][1]), float(r.m[1][1]),
+                               float(r.m[2][1]), float(r.m[0][2]), float(r.m[1][2]), float(r.m[2][2]),
+                               float(pl.shift.x + i * tile.size_x()), float(pl.shift.y + j * tile.size_y()), float(pl.shift.z)};
+        rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+        attach(c, inst, next_geom++);
+        c.instances.push_back({m, std::int16_t(i), std::int16_t(j), true});
+        c.primitives += g.triangles;
+      };
+      place(0, 0);
+      if (periodic) for_each_image(tile, placed.lo, placed.hi, place);
     }
   }
 }
@@ -394,8 +490,10 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
   c->patch_planar.resize(s.patch_count());
   for (std::size_t i = 0; i < s.patch_count(); ++i) c->patch_planar[i] = s.patch(PatchId(i)).planar() ? 1 : 0;
 
-  add_triangles(*c, s);
-  if (periodic) add_triangle_images(*c, s);
+  const std::vector<std::uint8_t> in_group = grouped_triangles(s);
+  add_triangles(*c, s, in_group);
+  if (periodic) add_triangle_images(*c, s, in_group);
+  add_copies(*c, s, periodic);
   // Discs of clouds that are still exact copies go in once, as instances; all others one by one.
   const std::vector<std::uint8_t> cloud_ok = s.instanced_clouds();
   add_discs(*c, s, cloud_ok, periodic);

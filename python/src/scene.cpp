@@ -183,6 +183,31 @@ void bind_scene(py::module_& m) {
           py::arg("vertices"), py::arg("triangles"), py::arg("component"),
           "Adds one patch made of several triangles: vertices (n, 3) in m, triangles (m, 3) indices,\n"
           "each counter-clockwise from the front; returns the patch id.")
+      .def(
+          "add_copies",
+          [](Scene& s, PatchId first, std::uint32_t count,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& rotations,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& shifts) {
+            if (rotations.ndim() != 3 || rotations.shape(1) != 3 || rotations.shape(2) != 3)
+              throw py::value_error("rotations must have shape (n, 3, 3)");
+            const auto at = to_points(shifts, "shifts");
+            if (std::size_t(rotations.shape(0)) != at.size())
+              throw py::value_error(fmt::format("{} rotations for {} shifts", rotations.shape(0), at.size()));
+            std::vector<Scene::Placement> placements(at.size());
+            for (std::size_t c = 0; c < at.size(); ++c) {
+              for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) placements[c].rotation.m[i][j] = rotations.data()[9 * c + 3 * i + j];
+              placements[c].shift = at[c];
+            }
+            return s.add_copies(first, count, placements);
+          },
+          py::arg("first"), py::arg("count"), py::arg("rotations"), py::arg("shifts"),
+          "Repeats the patches [first, first + count) (a plant) at n placements x -> R x + t, rotations (n, 3, 3)\n"
+          "and shifts (n, 3) in m: each copy's patches are patches of their own, their geometry stored once and\n"
+          "ray cast as instances. Returns the group's index; those patches can no longer be moved.")
+      .def_property_readonly(
+          "copy_count", [](const Scene& s) { return s.copies().size() - s.copy_groups().size(); },
+          "How many copies of repeated groups the scene holds (their prototypes not counted).")
       .def("append", &Scene::append, py::arg("other"),
            "Appends every patch of another scene (components matched by name); the tile stays this one's.")
       .def_property_readonly("patch_count", &Scene::patch_count)

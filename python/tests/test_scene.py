@@ -46,6 +46,29 @@ def test_geometry_arrays():
         s.area("bark")
 
 
+def test_copies_of_a_plant_are_patches_of_their_own():
+    s = sylva.Scene(sylva.Tile.centred(4, 4))
+    s.add_quad((-2, -2, 0), (2, -2, 0), (2, 2, 0), (-2, 2, 0), "soil")
+    first = len(s)
+    s.add_triangle((0, 0, 1), (0.1, 0, 1), (0, 0.1, 1.05), "leaf")
+    s.add_polygon(np.array([[0, 0, 1.5], [0.2, 0, 1.5], [0.2, 0.1, 1.6]]), "leaf")
+    turn = np.radians(90.0)
+    rz = np.array([[np.cos(turn), -np.sin(turn), 0], [np.sin(turn), np.cos(turn), 0], [0, 0, 1]])
+    s.add_copies(first, 2, np.stack([rz, np.eye(3)]), np.array([[1.0, 0, 0], [-1.0, 0.5, 0]]))
+    assert len(s) == 7 and s.copy_count == 2
+    assert len(s.triangles()) == 4  # the soil's two and the plant's, stored once
+    p = s.patches()
+    np.testing.assert_allclose(p["area_m2"][3:5], p["area_m2"][1:3], rtol=1e-12)
+    np.testing.assert_allclose(p["centroid"][3], rz @ p["centroid"][1] + [1.0, 0, 0], atol=1e-6)
+    np.testing.assert_allclose(p["normal"][3], rz @ p["normal"][1], atol=1e-12)
+    np.testing.assert_allclose(p["centroid"][6], p["centroid"][2] + [-1.0, 0.5, 0], atol=1e-6)
+    assert s.area("leaf") == pytest.approx(3 * p["area_m2"][1:3].sum(), rel=1e-12)
+    with pytest.raises(sylva.InputError, match="placement 1: its matrix is no rotation"):
+        s.add_copies(0, 1, np.array([2 * np.eye(3)]), np.zeros((1, 3)))
+    with pytest.raises(ValueError, match="rotations must have shape"):
+        s.add_copies(0, 1, np.eye(3), np.zeros((1, 3)))
+
+
 def test_obj_round_trip(tmp_path):
     scene, _ = sylva.build_scene({"scene": {"tile": [1.0, 1.0], "random_leaves": {"count": 20, "size": 0.05,
                                                                                  "layer": [0.2, 0.8]},

@@ -14,9 +14,10 @@ namespace {
 // triangle on the 27 m stand, about 64 a disc of the HET04-sized clouds; an instance's node and transform.
 constexpr std::uint64_t bvh_bytes_per_triangle = 96, bvh_bytes_per_disc = 64, bvh_bytes_per_instance = 512;
 
-// Embree's bytes for the scene: an instanced leaf cloud stores its leaves once, and one instance per crown.
+// Embree's bytes for the scene: an instanced leaf cloud stores its leaves once, and one instance per crown;
+// a repeated group of patches its prototype's triangles once (the scene stores no others), one instance a copy.
 std::uint64_t ray_caster_bytes(const Scene& s) {
-  std::uint64_t discs = s.discs().size(), instances = 0;
+  std::uint64_t discs = s.discs().size(), instances = s.copies().size();
   const std::vector<std::uint8_t> instanced = s.instanced_clouds();
   for (std::size_t c = 0; c < instanced.size(); ++c)
     if (instanced[c]) {
@@ -58,7 +59,7 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
   const std::uint64_t patches = s.patch_count(), sides = 2 * patches, bands = x.bands.size();
   e.scene_bytes = patches * sizeof(Patch) + s.triangles().size() * (sizeof(Triangle) + sizeof(Vec3f) + sizeof(float)) +
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
-                  s.outlines().size() * sizeof(std::uint32_t) + ray_caster_bytes(s);
+                  s.outlines().size() * sizeof(std::uint32_t) + s.copies().size() * sizeof(Scene::Copy) + ray_caster_bytes(s);
   if (x.solver != SolverKind::photon) {
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);

@@ -265,6 +265,7 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   j["experiment"] = {{"file", x.path.string()}, {"seed", x.seed}, {"text", x.source}};
   j["scene"] = {{"patches", x.world.elements().patches}, {"elements", scene.patch_count()},
                 {"element_size_m", x.element_size_m}, {"triangles", scene.triangles().size()}, {"discs", scene.discs().size()},
+                {"copies", scene.copies().size() - scene.copy_groups().size()},
                 {"tile_m", {scene.world_tile().x0, scene.world_tile().x1, scene.world_tile().y0, scene.world_tile().y1}}, {"notes", x.scene_report.lines}};
   nlohmann::ordered_json area;
   for (std::size_t c = 0; c < scene.components().size(); ++c) area[scene.components()[c]] = scene.area_index(ComponentId(c));

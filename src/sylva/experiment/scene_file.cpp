@@ -7,6 +7,7 @@
 
 #include <sylva/core/parallel.hpp>
 
+#include <sylva/core/angles.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/experiment.hpp>
@@ -137,6 +138,44 @@ std::size_t lift_above_ground(Scene& scene, std::vector<PlantReport>& plants, co
   return std::accumulate(lifted_of.begin(), lifted_of.end(), std::size_t(0));
 }
 
+// The plants at positions at[grown.size()...] as copies of the grown ones (plant k of grown plant
+// k mod grown.size()), each turned about the vertical through its base by a random angle (a stream of
+// `seed`); appends their reports, measured, to `plants` (organ plant index first + k).
+void plant_copies(Scene& scene, std::vector<PlantReport>& plants, std::span<const Vec3> at, std::uint64_t seed,
+                  std::uint32_t first, const std::string& leaf_component) {
+  const std::size_t grown = plants.size();
+  Rng rng(seed, 0x636f706965);
+  std::vector<std::vector<Scene::Placement>> of(grown);
+  std::vector<std::vector<std::size_t>> index_of(grown);
+  for (std::size_t k = grown; k < at.size(); ++k) {
+    const PlantReport& proto = plants[k % grown];
+    Scene::Placement pl;
+    pl.rotation = Mat3::rotation({0, 0, 1}, 2 * pi * rng.uniform());
+    const Vec3 base{at[k].x, at[k].y, proto.base.z};
+    pl.shift = base - pl.rotation * proto.base;
+    pl.plant = first + std::uint32_t(k);
+    of[k % grown].push_back(pl);
+    index_of[k % grown].push_back(k);
+  }
+  std::vector<PlantReport> copies(at.size() - grown);
+  for (std::size_t i = 0; i < grown; ++i) {
+    if (of[i].empty()) continue;
+    const PlantReport& proto = plants[i];
+    const std::size_t g = scene.add_copies(proto.first_patch, std::uint32_t(proto.end_patch - proto.first_patch), of[i]);
+    const Scene::CopyGroup& group = scene.copy_groups()[g];
+    for (std::size_t c = 0; c < of[i].size(); ++c) {
+      PlantReport& r = copies[index_of[i][c] - grown];
+      r = proto;
+      r.plant = of[i][c].plant;
+      r.base = {at[index_of[i][c]].x, at[index_of[i][c]].y, proto.base.z};
+      r.first_patch = scene.copies()[group.first_copy + 1 + c].first;
+      r.end_patch = r.first_patch + group.count;
+    }
+  }
+  parallel_for(copies.size(), [&](std::size_t k) { measure_plant(scene, copies[k], leaf_component); }, 1);
+  plants.insert(plants.end(), copies.begin(), copies.end());
+}
+
 // One `plants:` entry: a kind of plant, where they stand and the structure they must have.
 void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::string& default_model) {
   PlantSpec spec;
@@ -167,6 +206,12 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
   if (e.has("lai")) lai = e.get_number("lai", 1e-4, 50);
   std::optional<LeafAngleDistribution> lad;
   if (e.has("lad")) lad = read_lad(e, "lad");
+  std::size_t grown_count = at.size();
+  if (e.has("distinct")) {
+    const long long d = e.get<long long>("distinct");
+    if (d < 1) e.fail("distinct", fmt::format("{} plants to grow: at least 1", d));
+    grown_count = std::min(at.size(), std::size_t(d));
+  }
   e.finish();  // before the plants grow
 
   SceneReport::Kind kind{model->name(), spec.leaf_component, {}, lai, lad ? lad->describe() : ""};
@@ -179,8 +224,8 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
   // Plants grow in parallel, each into a scene of its own, appended in order: the scene is the same as
   // grown one after the other, whatever the threads (a plant's patches depend only on its seed).
   const std::size_t batch = 4 * std::size_t(std::max(1, thread_count()));
-  for (std::size_t b0 = 0; b0 < at.size(); b0 += batch) {
-    const std::size_t b1 = std::min(at.size(), b0 + batch);
+  for (std::size_t b0 = 0; b0 < grown_count; b0 += batch) {
+    const std::size_t b1 = std::min(grown_count, b0 + batch);
     std::vector<Scene> parts(b1 - b0, Scene(scene.world_tile()));
     std::vector<PlantReport> grown(b1 - b0);
     parallel_for(
@@ -197,13 +242,30 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
       kind.plants.push_back(grown[i]);
     }
   }
-  // Structure control: the kind's leaves as one population.
+  // Structure control: the kind's leaves as one population (the grown plants', which the copies repeat).
   const auto leaf_id = scene.find_component(spec.leaf_component);
-  std::vector<PatchId> leaves;
-  if (leaf_id)
-    for (const PlantReport& r : kind.plants)
-      for (PatchId p = r.first_patch; p < r.end_patch; ++p)
-        if (scene.patch(p).component == *leaf_id) leaves.push_back(p);
+  const auto leaves_of = [&](std::span<const PlantReport> plants) {
+    std::vector<PatchId> out;
+    if (leaf_id)
+      for (const PlantReport& r : plants)
+        for (PatchId p = r.first_patch; p < r.end_patch; ++p)
+          if (scene.patch(p).component == *leaf_id) out.push_back(p);
+    return out;
+  };
+  std::vector<PatchId> leaves = leaves_of(kind.plants);
+  // Plant k >= grown_count will be a copy of grown plant k mod grown_count: the LAI the grown leaves must
+  // reach is the target over the copies' share of the leaf area.
+  const auto grown_lai = [&](double target) {
+    if (grown_count == at.size()) return target;
+    std::vector<double> area(grown_count, 0.0);
+    for (std::size_t i = 0; i < grown_count; ++i)
+      for (PatchId p = kind.plants[i].first_patch; p < kind.plants[i].end_patch; ++p)
+        if (leaf_id && scene.patch(p).component == *leaf_id) area[i] += scene.patch(p).area;
+    double grown = 0, planted = 0;
+    for (std::size_t k = 0; k < at.size(); ++k) planted += area[k % grown_count];
+    for (double a : area) grown += a;
+    return planted > 0 ? target * grown / planted : target;
+  };
   // Structure control runs in parallel, leaf by leaf or plant by plant: every patch owns its vertices and
   // every plant its patches, so the scene does not depend on the threads.
   const auto pivots = [&] {
@@ -218,13 +280,17 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
   }
   if (lai && !leaves.empty()) {
     // The kind's own leaves reach the target, whatever other kinds share the component.
-    impose_lai(scene, leaves, *lai, pivots());
+    impose_lai(scene, leaves, grown_lai(*lai), pivots());
     fit_all();
     // Fitting changed leaf areas a little; a second scaling restores the LAI (and moves crowns by far
     // less than a leaf's length).
-    impose_lai(scene, leaves, *lai, pivots());
+    impose_lai(scene, leaves, grown_lai(*lai), pivots());
   }
   const std::size_t lifted = lift_above_ground(scene, kind.plants, spec.leaf_component);
+  if (grown_count < at.size()) {
+    plant_copies(scene, kind.plants, at, seed, first, spec.leaf_component);
+    leaves = leaves_of(kind.plants);
+  }
   if (std::find(report.leaf_components.begin(), report.leaf_components.end(), spec.leaf_component) == report.leaf_components.end())
     report.leaf_components.push_back(spec.leaf_component);
   double kind_area = 0;
@@ -235,7 +301,9 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
                        kind.plants[0].crown_base, kind.plants[0].crown_diameter);
   lsystem::TurtleDropped dropped;
   for (const PlantReport& r : kind.plants) dropped += r.dropped;
-  report.lines.push_back(fmt::format("{}: {} plants, {} leaves, LAI {:.4f}{}{}{}{}", model->name(), kind.plants.size(), leaves.size(),
+  const std::string copies =
+      grown_count < at.size() ? fmt::format(" ({} grown, the others copies of them turned about the vertical)", grown_count) : "";
+  report.lines.push_back(fmt::format("{}: {} plants{}, {} leaves, LAI {:.4f}{}{}{}{}", model->name(), kind.plants.size(), copies, leaves.size(),
                                      kind_area / scene.tile().area(), lad ? ", LAD " + lad->describe() : "", dims,
                                      lifted ? fmt::format(", {} patches lifted above the ground", lifted) : "",
                                      dropped.total() ? "; " + lsystem::describe(dropped) : ""));

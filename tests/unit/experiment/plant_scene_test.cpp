@@ -205,3 +205,45 @@ TEST(PlantScene, LeafCloudsFromFilesAreInstancedAtTheirCrowns) {
   EXPECT_NE(error_of("missing.txt").find("cannot open"), std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST(PlantScene, DistinctPlantsAreGrownAndTheOthersPlantedAsCopies) {
+  // 8 aspens of which 3 are grown: the same positions as 8 grown ones, the LAI over every copy's leaves.
+  SceneReport rep, all_rep;
+  const Scene s = scene_of(aspen(12.0, 8, 1.5, ", distinct: 3"), &rep);
+  const Scene all = scene_of(aspen(12.0, 8, 1.5), &all_rep);
+  EXPECT_NEAR(s.area_index(*s.find_component("leaf")), 1.5, 0.005 * 1.5);
+  ASSERT_EQ(rep.kinds.size(), 1u);
+  const auto& plants = rep.kinds[0].plants;
+  ASSERT_EQ(plants.size(), 8u);
+  EXPECT_EQ(s.copy_groups().size(), 3u);
+  EXPECT_EQ(s.copies().size(), 8u);  // 3 prototypes and 5 copies
+  EXPECT_LT(2 * s.triangles().size(), all.triangles().size());  // 3 plants of 8 stored
+  for (std::size_t k = 0; k < 8; ++k) {
+    EXPECT_EQ(plants[k].plant, all_rep.kinds[0].plants[k].plant) << k;
+    EXPECT_LT(length(plants[k].base - all_rep.kinds[0].plants[k].base), 1e-9) << k;
+    EXPECT_EQ(plants[k].leaves, plants[k % 3].leaves) << k;
+    EXPECT_NEAR(plants[k].height, plants[k % 3].height, 1e-5) << k;
+    EXPECT_NEAR(plants[k].leaf_area, plants[k % 3].leaf_area, 1e-9) << k;
+    // A copy's patches are its own and carry its plant index; its crown is around its own base.
+    const Patch& first = s.patch(plants[k].first_patch);
+    EXPECT_EQ(first.organ.plant, plants[k].plant) << k;
+    EXPECT_LT(std::hypot(s.patch(plants[k].end_patch - 1).centroid.x - plants[k].base.x,
+                         s.patch(plants[k].end_patch - 1).centroid.y - plants[k].base.y), 3.0) << k;
+  }
+  EXPECT_NE(rep.lines[0].find("8 plants (3 grown, the others copies of them turned about the vertical)"), std::string::npos)
+      << rep.lines[0];
+  // The same file and seed give the same copies.
+  const Scene again = scene_of(aspen(12.0, 8, 1.5, ", distinct: 3"));
+  ASSERT_EQ(again.patch_count(), s.patch_count());
+  for (PatchId id = 0; id < s.patch_count(); id += 97) EXPECT_EQ(again.patch(id).centroid, s.patch(id).centroid) << id;
+}
+
+TEST(PlantScene, DistinctBelowOneIsNamed) {
+  try {
+    scene_of(aspen(12.0, 4, 1.5, ", distinct: 0"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.plants[0].distinct: 0 plants to grow: at least 1"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("test.yaml:4:", 0), 0u) << e.what();
+  }
+}

@@ -14,80 +14,15 @@
 #include <sylva/scene/ground.hpp>
 #include <sylva/scene/mesh_io.hpp>
 
+#include "support/copies.hpp"
+
 using namespace sylva;
 
-namespace {
-
-// A small "plant": n random quads (leaves) within radius R of (0, 0, z0), and a bent three-triangle
-// mesh (a stem piece): polygons and a mesh, like a grown tree's leaves and internodes.
-void add_plant(Scene& s, ComponentId leaf, ComponentId bark, int n, double R, double z0, std::uint64_t seed) {
-  Rng rng(seed, 0);
-  for (int i = 0; i < n; ++i) {
-    const Vec3 c{R * (2 * rng.uniform() - 1), R * (2 * rng.uniform() - 1), z0 + R * (2 * rng.uniform() - 1)};
-    const Frame f = Frame::from_normal(sample_uniform_sphere(rng.uniform(), rng.uniform()));
-    const double h = 0.03 + 0.02 * rng.uniform();
-    s.add_quad(c + f.to_world({-h, -h, 0}), c + f.to_world({h, -h, 0}), c + f.to_world({h, h, 0}), c + f.to_world({-h, h, 0}), leaf);
-  }
-  const std::vector<Vec3> v = {{0, 0, 0}, {0.05, 0, 0}, {0, 0, 1}, {0.05, 0.02, 1}, {0.02, 0.05, 1.5}};
-  const std::vector<std::array<std::uint32_t, 3>> t = {{0, 1, 2}, {1, 3, 2}, {2, 3, 4}};
-  s.add_mesh(v, t, bark);
-}
-
-std::vector<Scene::Placement> placements() {
-  // Four copies: turned about the vertical, one tilted, two across the tile's walls (their images count).
-  std::vector<Scene::Placement> out;
-  const double turns[4] = {0.7, 2.1, 3.9, 5.3};
-  const Vec3 at[4] = {{1.5, 1.2, 0}, {-2.9, 0.4, 0}, {0.3, 2.85, 0.2}, {-1.4, -1.6, 0}};
-  for (int k = 0; k < 4; ++k) {
-    Scene::Placement p;
-    p.rotation = Mat3::rotation({0, 0, 1}, turns[k]);
-    if (k == 3) p.rotation = Mat3::rotation(normalize(Vec3{1, 1, 0}), 0.3);
-    p.shift = at[k];
-    out.push_back(p);
-  }
-  return out;
-}
-
-// The plant and its copies: once as a repeated group, once patch by patch at the placed vertices.
-struct Pair {
-  Scene copied{Tile::centred(6, 6)}, flat{Tile::centred(6, 6)};
-  std::size_t plant_patches = 0;
-};
-
-Pair make_scenes(int leaves) {
-  Pair p;
-  for (Scene* s : {&p.copied, &p.flat}) {
-    add_ground(*s, s->add_component("soil"), 0.5);
-    add_plant(*s, s->add_component("leaf"), s->add_component("bark"), leaves, 0.6, 1.6, 7);
-  }
-  const auto first = PatchId(p.copied.patch_count() - std::size_t(leaves) - 1);
-  p.plant_patches = std::size_t(leaves) + 1;
-  const auto pl = placements();
-  p.copied.add_copies(first, std::uint32_t(p.plant_patches), pl);
-  for (const Scene::Placement& at : pl)
-    for (PatchId id = first; id < first + p.plant_patches; ++id) {
-      const Patch& q = p.flat.patch(id);
-      if (q.shape == PatchShape::polygon) {
-        std::vector<Vec3> loop = p.flat.outline(id);
-        for (Vec3& x : loop) x = at.apply(x);
-        p.flat.add_polygon(loop, q.component);
-      } else {
-        std::vector<Vec3> v;
-        std::vector<std::array<std::uint32_t, 3>> t;
-        for (std::uint32_t k = 0; k < q.count; ++k) {
-          for (const Vec3& x : p.flat.triangle_corners(id, k)) v.push_back(at.apply(x));
-          t.push_back({3 * k, 3 * k + 1, 3 * k + 2});
-        }
-        p.flat.add_mesh(v, t, q.component);
-      }
-    }
-  return p;
-}
-
-}  // namespace
+using test::make_copied_pair;
+using test::Pair;
 
 TEST(Copies, PatchRecordsArePlacedPrototypes) {
-  const Pair p = make_scenes(200);
+  const Pair p = make_copied_pair(200);
   ASSERT_EQ(p.copied.patch_count(), p.flat.patch_count());
   ASSERT_EQ(p.copied.copy_groups().size(), 1u);
   EXPECT_EQ(p.copied.copies().size(), 5u);  // the prototype is copy 0
@@ -118,7 +53,7 @@ TEST(Copies, PatchRecordsArePlacedPrototypes) {
 }
 
 TEST(Copies, HitsEqualThePatchesStoredOneByOne) {
-  const Pair p = make_scenes(1500);
+  const Pair p = make_copied_pair(1500);
   const auto a = make_ray_caster(p.copied), b = make_ray_caster(p.flat);
   Rng rng(11, 0);
   int hits = 0, copy_hits = 0, differ = 0;
@@ -160,7 +95,7 @@ TEST(Copies, HitsEqualThePatchesStoredOneByOne) {
 TEST(Copies, RaysLeavingACopyGoWhereTheySameRaysGoInTheFlatScene) {
   // Sampling a copy's patch places the prototype's point: rays from it meet what they meet from the
   // patch stored on its own.
-  const Pair p = make_scenes(800);
+  const Pair p = make_copied_pair(800);
   const auto a = make_ray_caster(p.copied), b = make_ray_caster(p.flat);
   Rng rng(5, 0);
   int same = 0, total = 0;
@@ -175,7 +110,7 @@ TEST(Copies, RaysLeavingACopyGoWhereTheySameRaysGoInTheFlatScene) {
 }
 
 TEST(Copies, ChangesToARepeatedPatchAreRefusedByName) {
-  Pair p = make_scenes(20);
+  Pair p = make_copied_pair(20);
   const auto copy = PatchId(p.copied.patch_count() - 1);
   const auto proto = PatchId(p.copied.patch_count() - 5 * p.plant_patches);
   const auto says = [](auto&& fn, const std::string& what) {
@@ -202,7 +137,7 @@ TEST(Copies, ChangesToARepeatedPatchAreRefusedByName) {
 }
 
 TEST(Copies, AppendAndAMovedTileKeepTheCopiesInPlace) {
-  Pair p = make_scenes(50);
+  Pair p = make_copied_pair(50);
   Scene moved(Tile{10, 16, -3, 3});  // centre (13, 0): the copies' shifts change with the local frame
   moved.append(p.copied);
   ASSERT_EQ(moved.patch_count(), p.copied.patch_count());
@@ -214,7 +149,7 @@ TEST(Copies, AppendAndAMovedTileKeepTheCopiesInPlace) {
 }
 
 TEST(Copies, ExportsWriteEveryCopy) {
-  const Pair p = make_scenes(30);
+  const Pair p = make_copied_pair(30);
   const auto dir = std::filesystem::temp_directory_path() / "sylva_copies_test";
   std::filesystem::create_directories(dir);
   write_obj(p.copied, dir / "a.obj");

@@ -138,6 +138,45 @@ std::size_t lift_above_ground(Scene& scene, std::vector<PlantReport>& plants, co
   return std::accumulate(lifted_of.begin(), lifted_of.end(), std::size_t(0));
 }
 
+// Grows a plant at each position (organ plant index first + i, seed stream seed + i), appending to the scene
+// and to `plants`. Plants grow in parallel, each into a scene of its own, appended in order: the scene is the
+// same as grown one after the other, whatever the threads (a plant's patches depend only on its seed).
+void grow_plants(Scene& scene, const PlantModel& model, std::span<const Vec3> at, std::uint32_t first, std::uint64_t seed,
+                 std::vector<PlantReport>& plants) {
+  const std::size_t batch = 4 * std::size_t(std::max(1, thread_count()));
+  for (std::size_t b0 = 0; b0 < at.size(); b0 += batch) {
+    const std::size_t b1 = std::min(at.size(), b0 + batch);
+    std::vector<Scene> parts(b1 - b0, Scene(scene.world_tile()));
+    std::vector<PlantReport> grown(b1 - b0);
+    parallel_for(
+        b1 - b0,
+        [&](std::size_t i) { grown[i] = model.grow(parts[i], at[b0 + i], first + std::uint32_t(b0 + i), mix64(seed + b0 + i)); },
+        1);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const auto offset = PatchId(scene.patch_count());
+      scene.append(parts[i]);
+      grown[i].first_patch += offset;
+      grown[i].end_patch += offset;
+      plants.push_back(grown[i]);
+    }
+  }
+}
+
+// The LAI the grown plants' leaves must reach for `planted` plants, plant k a copy of grown plant
+// k mod grown.size(), to stand at `target`: the target over the copies' share of the leaf area.
+double grown_lai_target(const Scene& scene, std::span<const PlantReport> grown, std::optional<ComponentId> leaf,
+                        std::size_t planted, double target) {
+  if (planted == grown.size() || !leaf) return target;
+  std::vector<double> area(grown.size(), 0.0);
+  for (std::size_t i = 0; i < grown.size(); ++i)
+    for (PatchId p = grown[i].first_patch; p < grown[i].end_patch; ++p)
+      if (scene.patch(p).component == *leaf) area[i] += scene.patch(p).area;
+  double in_grown = 0, in_planted = 0;
+  for (std::size_t k = 0; k < planted; ++k) in_planted += area[k % grown.size()];
+  for (double a : area) in_grown += a;
+  return in_planted > 0 ? target * in_grown / in_planted : target;
+}
+
 // The plants at positions at[grown.size()...] as copies of the grown ones (plant k of grown plant
 // k mod grown.size()), each turned about the vertical through its base by a random angle (a stream of
 // `seed`); appends their reports, measured, to `plants` (organ plant index first + k).
@@ -221,27 +260,7 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
     return n;
   };
   const std::uint32_t first = next_plant();
-  // Plants grow in parallel, each into a scene of its own, appended in order: the scene is the same as
-  // grown one after the other, whatever the threads (a plant's patches depend only on its seed).
-  const std::size_t batch = 4 * std::size_t(std::max(1, thread_count()));
-  for (std::size_t b0 = 0; b0 < grown_count; b0 += batch) {
-    const std::size_t b1 = std::min(grown_count, b0 + batch);
-    std::vector<Scene> parts(b1 - b0, Scene(scene.world_tile()));
-    std::vector<PlantReport> grown(b1 - b0);
-    parallel_for(
-        b1 - b0,
-        [&](std::size_t i) {
-          grown[i] = model->grow(parts[i], at[b0 + i], first + std::uint32_t(b0 + i), mix64(seed + b0 + i));
-        },
-        1);
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      const auto offset = PatchId(scene.patch_count());
-      scene.append(parts[i]);
-      grown[i].first_patch += offset;
-      grown[i].end_patch += offset;
-      kind.plants.push_back(grown[i]);
-    }
-  }
+  grow_plants(scene, *model, std::span(at).first(grown_count), first, seed, kind.plants);
   // Structure control: the kind's leaves as one population (the grown plants', which the copies repeat).
   const auto leaf_id = scene.find_component(spec.leaf_component);
   const auto leaves_of = [&](std::span<const PlantReport> plants) {
@@ -253,19 +272,7 @@ void build_plants(YamlMap e, Scene& scene, SceneReport& report, const std::strin
     return out;
   };
   std::vector<PatchId> leaves = leaves_of(kind.plants);
-  // Plant k >= grown_count will be a copy of grown plant k mod grown_count: the LAI the grown leaves must
-  // reach is the target over the copies' share of the leaf area.
-  const auto grown_lai = [&](double target) {
-    if (grown_count == at.size()) return target;
-    std::vector<double> area(grown_count, 0.0);
-    for (std::size_t i = 0; i < grown_count; ++i)
-      for (PatchId p = kind.plants[i].first_patch; p < kind.plants[i].end_patch; ++p)
-        if (leaf_id && scene.patch(p).component == *leaf_id) area[i] += scene.patch(p).area;
-    double grown = 0, planted = 0;
-    for (std::size_t k = 0; k < at.size(); ++k) planted += area[k % grown_count];
-    for (double a : area) grown += a;
-    return planted > 0 ? target * grown / planted : target;
-  };
+  const auto grown_lai = [&](double target) { return grown_lai_target(scene, kind.plants, leaf_id, at.size(), target); };
   // Structure control runs in parallel, leaf by leaf or plant by plant: every patch owns its vertices and
   // every plant its patches, so the scene does not depend on the threads.
   const auto pivots = [&] {

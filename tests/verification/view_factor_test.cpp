@@ -103,3 +103,35 @@ TEST(ViewFactor, ResultsDoNotDependOnThreadCount) {
   EXPECT_EQ(one.factor(0, 2), all.factor(0, 2));
   EXPECT_EQ(one.sky_hits(0), all.sky_hits(0));
 }
+
+TEST(ViewFactor, SourcesFarAwayInTheCodedListsAreFoundExactly) {
+  // 90,000 ground facets facing up and, last in the spatial order (it is the highest), a 20 m square facing
+  // down over the middle: every ray a facet sends to the square is in the square's list, and every ray the
+  // square sends down is in a facet's, tens of thousands of slots away (the lists' escaped steps).
+  Scene s(Tile::centred(300, 300));
+  const auto c = s.add_component("x");
+  for (int j = 0; j < 300; ++j)
+    for (int i = 0; i < 300; ++i) {
+      const double x = -150 + i, y = -150 + j;
+      s.add_quad({x, y, 0}, {x + 1, y, 0}, {x + 1, y + 1, 0}, {x, y + 1, 0}, c);
+    }
+  const PatchId square = s.add_quad({-10, -10, 0.5}, {-10, 10, 0.5}, {10, 10, 0.5}, {10, -10, 0.5}, c);
+  ASSERT_LT(s.patch(square).normal.z, -0.99);
+  const FormFactors ff = factors(s, 16);
+  const std::uint32_t down = side_index(square, Side::front);
+  ASSERT_EQ(ff.slot_of(down), 2 * (s.patch_count() - 1));
+  std::uint64_t reached_square = 0, from_square = 0;
+  for (PatchId g = 0; g < square; ++g) {
+    const std::uint32_t up = side_index(g, Side::front);
+    // What a facet's rays reach is the square, or the sky.
+    const std::uint32_t hits = ff.rays(up) - ff.sky_hits(up) - ff.lost_hits(up);
+    ASSERT_EQ(std::lround(ff.factor(up, down) * ff.rays(up)), long(hits)) << g;
+    reached_square += hits;
+    for (std::uint32_t from : ff.incoming(up)) ASSERT_EQ(from, down) << g;
+    from_square += ff.incoming(up).size();
+  }
+  EXPECT_EQ(ff.incoming(down).size(), reached_square);
+  EXPECT_EQ(from_square, ff.rays(down) - ff.sky_hits(down) - ff.lost_hits(down));
+  EXPECT_GT(reached_square, 6'000u);  // the 400 facets under the square send it nearly all their rays
+  EXPECT_GT(from_square, 15u);
+}

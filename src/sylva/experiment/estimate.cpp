@@ -13,6 +13,9 @@ namespace {
 // memory count (run.json memory.ray_caster_bytes; docs/performance.md, "Where a patch's bytes go"): 92.5 bytes a
 // triangle on the 27 m stand, about 64 a disc of the HET04-sized clouds; an instance's node and transform.
 constexpr std::uint64_t bvh_bytes_per_triangle = 96, bvh_bytes_per_disc = 64, bvh_bytes_per_instance = 512;
+// Bytes a ray takes in the delta-coded hit lists, in hundredths, counting every ray cast: 2.37 measured on the
+// 27 m stand (docs/performance.md, "Delta-coded hit lists"), rounded up; fewer where many rays reach the sky.
+constexpr std::uint64_t coded_bytes_per_ray = 240;
 
 // Embree's bytes for the scene: an instanced leaf cloud stores its leaves once, and one instance per crown;
 // a repeated group of patches its prototype's triangles once (the scene stores no others), one instance a copy.
@@ -64,17 +67,18 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
     const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
-    // Per replicate (each with its share of the rays per side), every emitted ray's target while casting, then
-    // the inverted lists of at most as many entries beside them (counted as if every ray reached a side: an
-    // upper bound); every replicate keeps its lists for the next solve of the same geometry, and per slot its
-    // offsets and counts. Over R ranks a rank casts its 1/R of the rays and keeps the
-    // lists of its 1/R of the receivers, but while they are exchanged it holds its rays as (receiver, source)
-    // pairs both sent and received: 16 bytes a ray.
+    // Per replicate (each with its share of the rays per side), every emitted ray's 4-byte target while casting,
+    // then the delta-coded lists beside them (counted as if every ray reached a side: an upper bound) and one
+    // batch of receivers' sources in four bytes while they are coded (FormFactors::build); every replicate
+    // keeps its lists for the next solve of the same geometry, and per slot its offsets and counts. Over R
+    // ranks a rank casts its 1/R of the rays and keeps the lists of its 1/R of the receivers, but while they
+    // are exchanged it holds its rays as (receiver, source) pairs both sent and received: 16 bytes a ray.
     const std::uint64_t r_n = std::uint64_t(ranks().size());
     const std::uint64_t emitting = emitting_sides(x.world);
-    const std::uint64_t rays = (emitting * k + r_n - 1) / r_n, list = sizeof(std::uint32_t);
-    const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * 2 * list;
-    e.form_factor_bytes = (replicates - 1) * rays * list + build +
+    const std::uint64_t rays = (emitting * k + r_n - 1) / r_n, target = sizeof(std::uint32_t);
+    const std::uint64_t batch = std::min(rays, std::max(rays / 16, std::uint64_t(1) << 24));
+    const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * target + batch * target;
+    e.form_factor_bytes = replicates * rays * coded_bytes_per_ray / 100 + build +
                           replicates * sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t)) +
                           patches * 2 * sizeof(std::uint32_t);
     // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles;

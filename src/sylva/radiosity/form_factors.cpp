@@ -143,43 +143,115 @@ class SideEmitter {
   std::vector<SurfacePoint> m_points;
 };
 
-// Per-receiver lists of the sources of `targets` (K per slot; slots without rays skipped), both as slots:
-// a counting sort, sources in increasing order. The receivers are split into ranges, one task each: every
-// task reads all the targets (a stream) and counts and places only its own receivers' rays (the random
-// writes), so the result does not depend on the threads. slot_of maps a target side to its slot.
-// The targets are gone on return.
+// The hit lists' code (FormFactors::for_each_source reads it): a receiver's first source as its zig-zagged
+// distance from the receiver's slot, then each source's step from the one before; a number in one 16-bit
+// unit, or from 0xFFFF on as the unit 0xFFFF and three more (48 bits).
+constexpr std::uint16_t escape = 0xFFFFu;
+
+std::uint64_t zigzag(std::int64_t d) { return d >= 0 ? std::uint64_t(d) << 1 : (std::uint64_t(-(d + 1)) << 1) | 1u; }
+
+std::size_t step_units(std::uint64_t v) { return v < escape ? 1 : 4; }
+
+std::uint16_t* put_step(std::uint64_t v, std::uint16_t* out) {
+  if (v < escape) {
+    *out++ = std::uint16_t(v);
+    return out;
+  }
+  *out++ = escape;
+  for (int i = 0; i < 3; ++i) *out++ = std::uint16_t(v >> (16 * i));
+  return out;
+}
+
+// Units of one list (sources ascending) of the receiver at `slot`; with `out`, the list is written there.
+std::size_t code_list(std::uint64_t slot, const std::uint32_t* src, std::size_t n, std::uint16_t* out) {
+  if (n == 0) return 0;
+  std::uint64_t v = zigzag(std::int64_t(src[0]) - std::int64_t(slot));
+  std::size_t units = step_units(v);
+  if (out) out = put_step(v, out);
+  for (std::size_t i = 1; i < n; ++i) {
+    v = src[i] - src[i - 1];
+    units += step_units(v);
+    if (out) out = put_step(v, out);
+  }
+  return units;
+}
+
+// Codes the lists of the receivers [lo, hi) (local slots; receiver t's sources are src[first[t] - first[lo]...
+// first[t + 1] - first[lo]), ascending; slot_base + t its slot) into `lists` from unit `at` on, in parallel,
+// setting offsets[t]; returns the unit after them. Sizes first, then each list at its place.
+std::uint64_t code_lists(std::size_t lo, std::size_t hi, std::size_t slot_base, const std::vector<std::uint64_t>& first,
+                         const std::uint32_t* src, std::uint64_t at, std::vector<std::uint64_t>& offsets,
+                         UninitVector<std::uint16_t>& lists) {
+  const auto list = [&](std::size_t t) { return src + (first[t] - first[lo]); };
+  parallel_for_chunks(hi - lo, 4096, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t t = lo + b; t < lo + e; ++t) offsets[t + 1] = code_list(slot_base + t, list(t), first[t + 1] - first[t], nullptr);
+  });
+  offsets[lo] = at;
+  for (std::size_t t = lo; t < hi; ++t) offsets[t + 1] += offsets[t];
+  parallel_for_chunks(hi - lo, 4096, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t t = lo + b; t < lo + e; ++t)
+      code_list(slot_base + t, list(t), first[t + 1] - first[t], lists.data() + offsets[t]);
+  });
+  return offsets[hi];
+}
+
+// Room for the coded lists of `entries` rays: four units each at most (an escaped step); only the pages the
+// code is written to become resident, and the size is set to what was written at the end.
+void reserve_lists(UninitVector<std::uint16_t>& lists, std::uint64_t entries) {
+  UninitVector<std::uint16_t>().swap(lists);
+  lists.resize(std::max<std::uint64_t>(1, 4 * entries));
+}
+
+// Per-receiver coded lists of the sources of `targets` (K per slot; slots without rays skipped), both as
+// slots, sources in increasing order. The receivers are split into ranges, one task each: every task reads
+// all the targets (a stream) and counts and places only its own receivers' rays (the random writes), so the
+// result does not depend on the threads. The receivers are placed in batches of at most a 16th of the rays
+// (and at least 2^24), each coded before the next, so that beside the targets only one batch's sources are
+// held in four bytes. slot_of maps a target side to its slot. The targets are gone on return; returns the
+// rays that reached a side.
 template <typename SlotOf>
-void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
-                    std::vector<std::uint64_t>& offsets, UninitVector<std::uint32_t>& sources) {
+std::uint64_t invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
+                             std::vector<std::uint64_t>& offsets, UninitVector<std::uint16_t>& lists) {
   const std::size_t slots = rays.size();
-  offsets.assign(slots + 1, 0);
   const std::size_t parts = std::min<std::size_t>(slots, std::size_t(std::max(1, thread_count())));
-  const auto range = [&](std::size_t part) {
-    return std::pair<std::uint32_t, std::uint32_t>(std::uint32_t(slots * part / parts), std::uint32_t(slots * (part + 1) / parts));
-  };
-  // op(t, s) for every ray of slot s that reached slot t, each task over its range of receivers.
-  const auto for_each_ray = [&](const auto& op) {
+  // op(t, s) for every ray of slot s that reached slot t in [lo, hi), each task over its range of receivers.
+  const auto for_each_ray = [&](std::size_t lo, std::size_t hi, const auto& op) {
     parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
       for (std::size_t part = begin; part < end; ++part) {
-        const auto [lo, hi] = range(part);
+        const std::size_t r_lo = lo + (hi - lo) * part / parts, r_hi = lo + (hi - lo) * (part + 1) / parts;
         for (std::size_t s = 0; s < slots; ++s) {
           if (!rays[s]) continue;
           for (int r = 0; r < k; ++r) {
             const std::uint32_t side = targets[s * k + r];
             if (side >= to_itself) continue;
             const std::uint32_t t = slot_of(side);
-            if (t >= lo && t < hi) op(t, s);
+            if (t >= r_lo && t < r_hi) op(t, s);
           }
         }
       }
     });
   };
-  for_each_ray([&](std::uint32_t t, std::size_t) { ++offsets[t + 1]; });
-  for (std::size_t s = 0; s < slots; ++s) offsets[s + 1] += offsets[s];
-  sources.resize(offsets[slots]);
-  std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
-  for_each_ray([&](std::uint32_t t, std::size_t s) { sources[fill[t]++] = std::uint32_t(s); });
+  std::vector<std::uint64_t> first(slots + 1, 0);
+  for_each_ray(0, slots, [&](std::uint32_t t, std::size_t) { ++first[t + 1]; });
+  for (std::size_t s = 0; s < slots; ++s) first[s + 1] += first[s];
+  const std::uint64_t entries = first[slots];
+  const std::uint64_t batch = std::max<std::uint64_t>(entries / 16, std::uint64_t(1) << 24);
+  offsets.assign(slots + 1, 0);
+  reserve_lists(lists, entries);
+  std::uint64_t at = 0;
+  UninitVector<std::uint32_t> sources;
+  for (std::size_t lo = 0; lo < slots;) {
+    const auto limit = std::upper_bound(first.begin() + std::ptrdiff_t(lo) + 1, first.end(), first[lo] + batch);
+    const std::size_t hi = std::max(lo + 1, std::size_t(limit - first.begin()) - 1);
+    sources.resize(first[hi] - first[lo]);
+    std::vector<std::uint64_t> fill(first.begin() + std::ptrdiff_t(lo), first.begin() + std::ptrdiff_t(hi));
+    for_each_ray(lo, hi, [&](std::uint32_t t, std::size_t s) { sources[fill[t - lo]++ - first[lo]] = std::uint32_t(s); });
+    at = code_lists(lo, hi, 0, first, sources.data(), at, offsets, lists);
+    lo = hi;
+  }
+  lists.resize(at);
   UninitVector<std::uint32_t>().swap(targets);
+  return entries;
 }
 
 }  // namespace
@@ -249,25 +321,29 @@ std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& 
   return ranks().exchange(send);
 }
 
-// Per-receiver lists of the received (receiver, source) slot pairs, sources in increasing order as on one
-// rank; offsets over this rank's slots only (from its first slot).
-void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received,
-                     std::vector<std::uint64_t>& offsets, UninitVector<std::uint32_t>& sources) {
-  const std::size_t first = 2 * part.begin(), slots = 2 * part.own_patches();
-  offsets.assign(slots + 1, 0);
+// Per-receiver coded lists of the received (receiver, source) slot pairs, sources in increasing order as on
+// one rank; offsets over this rank's slots only (from its first slot). Returns the rays received.
+std::uint64_t invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received,
+                              std::vector<std::uint64_t>& offsets, UninitVector<std::uint16_t>& lists) {
+  const std::size_t first_slot = 2 * part.begin(), slots = 2 * part.own_patches();
+  std::vector<std::uint64_t> first(slots + 1, 0);
   for (const auto& from : received)
-    for (std::uint64_t pair : from) ++offsets[(pair >> 32) - first + 1];
-  for (std::size_t s = 0; s < slots; ++s) offsets[s + 1] += offsets[s];
-  sources.resize(offsets[slots]);
-  std::vector<std::uint64_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::uint64_t pair : from) ++first[(pair >> 32) - first_slot + 1];
+  for (std::size_t s = 0; s < slots; ++s) first[s + 1] += first[s];
+  UninitVector<std::uint32_t> sources(first[slots]);
+  std::vector<std::uint64_t> fill(first.begin(), first.end() - 1);
   for (auto& from : received) {
-    for (std::uint64_t pair : from) sources[fill[(pair >> 32) - first]++] = std::uint32_t(pair);
+    for (std::uint64_t pair : from) sources[fill[(pair >> 32) - first_slot]++] = std::uint32_t(pair);
     std::vector<std::uint64_t>().swap(from);
   }
   parallel_for_chunks(slots, 512, [&](std::size_t b, std::size_t e, std::size_t) {
     for (std::size_t slot = b; slot < e; ++slot)
-      std::sort(sources.begin() + std::ptrdiff_t(offsets[slot]), sources.begin() + std::ptrdiff_t(offsets[slot + 1]));
+      std::sort(sources.begin() + std::ptrdiff_t(first[slot]), sources.begin() + std::ptrdiff_t(first[slot + 1]));
   });
+  offsets.assign(slots + 1, 0);
+  reserve_lists(lists, first[slots]);
+  lists.resize(code_lists(0, slots, first_slot, first, sources.data(), 0, offsets, lists));
+  return first[slots];
 }
 
 }  // namespace
@@ -315,13 +391,13 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
   ff.m_seconds_casting = std::chrono::duration<double>(t1 - t0).count();
   for (std::size_t s = 0; s < sides; ++s) ff.m_total_rays += ff.m_rays[s];
   if (!split) {
-    invert_targets(
-        targets, ff.m_rays, k, [&](std::uint32_t side) { return ff.slot_of(side); }, ff.m_offsets, ff.m_sources);
+    ff.m_entries = invert_targets(
+        targets, ff.m_rays, k, [&](std::uint32_t side) { return ff.slot_of(side); }, ff.m_offsets, ff.m_lists);
   } else {
     std::vector<std::vector<std::uint64_t>> received = send_to_receivers(*partition, targets, ff.m_rays, k);
     for (std::size_t r = 0; r < received.size(); ++r)
       if (int(r) != ranks().rank()) ff.m_exchanged += received[r].size() * sizeof(std::uint64_t);
-    invert_received(*partition, received, ff.m_offsets, ff.m_sources);
+    ff.m_entries = invert_received(*partition, received, ff.m_offsets, ff.m_lists);
     ff.m_first_slot = 2 * partition->begin();
   }
   ff.m_seconds_inversion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -331,22 +407,27 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
 std::vector<std::uint32_t> FormFactors::incoming(std::uint32_t side) const {
   const std::size_t slot = slot_of(side);
   SYLVA_CHECK(slot >= m_first_slot && slot + 1 - m_first_slot < m_offsets.size(), "side {} is another rank's receiver", side);
-  const auto in = incoming_at(slot);
-  std::vector<std::uint32_t> out(in.size());
-  for (std::size_t i = 0; i < in.size(); ++i) out[i] = side_at(in[i]);
+  std::vector<std::uint32_t> out;
+  for_each_source(slot, [&](std::uint32_t source) { out.push_back(side_at(source)); });
   return out;
+}
+
+std::size_t FormFactors::incoming_count(std::size_t slot) const {
+  std::size_t n = 0;
+  for_each_source(slot, [&](std::uint32_t) { ++n; });
+  return n;
 }
 
 double FormFactors::factor(std::uint32_t from, std::uint32_t to) const {
   const std::uint32_t f = slot_of(from);
   if (!m_rays[f]) return 0.0;
-  const auto in = incoming_at(slot_of(to));
-  const auto range = std::equal_range(in.begin(), in.end(), f);
-  return double(range.second - range.first) / m_rays[f];
+  std::size_t hits = 0;
+  for_each_source(slot_of(to), [&](std::uint32_t source) { hits += source == f ? 1 : 0; });
+  return double(hits) / m_rays[f];
 }
 
 std::size_t FormFactors::memory_bytes() const {
-  return m_offsets.size() * sizeof(std::uint64_t) + m_sources.size() * sizeof(std::uint32_t) +
+  return m_offsets.size() * sizeof(std::uint64_t) + list_bytes() +
          (m_order.size() + m_position.size()) * sizeof(std::uint32_t) + 4 * m_rays.size() * sizeof(std::uint16_t);
 }
 

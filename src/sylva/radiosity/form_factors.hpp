@@ -16,7 +16,11 @@
 // or passes through an open end: it is drawn again on the side and not counted (buried_rays()), so the
 // side's flux leaves through its exposed part.
 // The lists are kept inverted, per receiving side (in the order of the patches' slots, below), so that a gather over them moves all bands at once
-// and conserves energy exactly: every ray of side i carries the same share B_i A_i / K of its flux.
+// and conserves energy exactly: every ray of side i carries the same share B_i A_i / K of its flux. A list's
+// sources, in increasing order and near the receiver in the spatial order, are stored delta-coded: the first
+// as its signed distance from the receiver's slot (zig-zagged), each next one as its step from the one before,
+// every number in 16 bits, or for one of 65,535 or more an escape and 48 bits: most rays take two bytes, not
+// four, and the gather reads them without a branch it cannot predict.
 // They depend only on geometry: computed once, reused for every band, iteration and optical property.
 // Over several ranks (radiosity/partition.hpp) each rank casts the rays of the sides it owns; the rays are
 // then exchanged so that each rank keeps the lists of its own receivers only (every list the same as on one
@@ -79,14 +83,29 @@ class FormFactors {
   // of one source are consecutive). Over several ranks, for this rank's sides only (else it throws).
   std::vector<std::uint32_t> incoming(std::uint32_t side) const;
 
-  // By slot, for the solver: the counts, and the slots whose rays reached `slot`, in increasing order (over
-  // several ranks, of this rank's slots only).
+  // By slot, for the solver: the counts, and fn(source slot) for every ray that reached `slot`, the sources
+  // in increasing order (over several ranks, of this rank's slots only).
   std::uint32_t rays_at(std::size_t slot) const { return m_rays[slot]; }
   std::uint32_t sky_at(std::size_t slot) const { return m_sky[slot]; }
   std::uint32_t lost_at(std::size_t slot) const { return m_lost[slot]; }
-  std::span<const std::uint32_t> incoming_at(std::size_t slot) const {
-    return {m_sources.data() + m_offsets[slot - m_first_slot], m_sources.data() + m_offsets[slot - m_first_slot + 1]};
+  template <typename Fn>
+  void for_each_source(std::size_t slot, Fn&& fn) const {
+    const std::uint16_t* p = m_lists.data() + m_offsets[slot - m_first_slot];
+    const std::uint16_t* const end = m_lists.data() + m_offsets[slot - m_first_slot + 1];
+    if (p == end) return;
+    const std::uint64_t z = read_step(p);
+    std::uint64_t source = std::uint64_t(std::int64_t(slot) + ((z & 1u) ? -std::int64_t(z >> 1) - 1 : std::int64_t(z >> 1)));
+    fn(std::uint32_t(source));
+    while (p != end) {
+      source += read_step(p);
+      fn(std::uint32_t(source));
+    }
   }
+  // The number of rays that reached `slot` (a walk through its list).
+  std::size_t incoming_count(std::size_t slot) const;
+  // Bytes of the lists alone, and the rays they hold (reaching a side).
+  std::size_t list_bytes() const { return m_lists.size() * sizeof(std::uint16_t); }
+  std::uint64_t list_entries() const { return m_entries; }
   // F(from -> to) estimated from the lists.
   double factor(std::uint32_t from, std::uint32_t to) const;
 
@@ -104,12 +123,23 @@ class FormFactors {
   int rays_per_side() const { return m_k; }
 
  private:
+  static constexpr std::uint16_t escape = 0xFFFFu;
+  static std::uint64_t read_step(const std::uint16_t*& p) {
+    const std::uint16_t v = *p++;
+    if (v != escape) [[likely]]
+      return v;
+    const std::uint64_t x = std::uint64_t(p[0]) | std::uint64_t(p[1]) << 16 | std::uint64_t(p[2]) << 32;
+    p += 3;
+    return x;
+  }
+
   int m_k = 0;
   std::vector<std::uint32_t> m_order;      // per position, its patch
   std::vector<std::uint32_t> m_position;   // per patch, its position
-  std::vector<std::uint64_t> m_offsets;    // per slot of this rank's (from m_first_slot), and one past the end
+  std::vector<std::uint64_t> m_offsets;    // per slot of this rank's (from m_first_slot), and one past the end: into m_lists
   std::size_t m_first_slot = 0;
-  UninitVector<std::uint32_t> m_sources;   // source slots
+  UninitVector<std::uint16_t> m_lists;     // the receivers' delta-coded source slots, one after the other
+  std::uint64_t m_entries = 0;
   std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;  // per slot
   std::uint64_t m_total_rays = 0, m_buried = 0, m_exchanged = 0;
   double m_seconds_casting = 0, m_seconds_inversion = 0;

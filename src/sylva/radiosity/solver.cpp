@@ -186,10 +186,10 @@ class HitListIteration {
       const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
       for (std::size_t l = 2 * lo; l < 2 * hi; ++l) {
         std::fill(acc.begin(), acc.end(), 0.0);
-        for (std::uint32_t src : m_ff.incoming_at(2 * m_first + l)) {
+        m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
           const double* f = &m_flux[std::size_t(src) * m_nb];
           for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
-        }
+        });
         const double inv_a = 1.0 / m_area[l / 2];
         for (std::size_t k = 0; k < m_nb; ++k) {
           m_dh[l * m_nb + k] = acc[k] * inv_a;

@@ -117,18 +117,19 @@ TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
       replace_once(base, "rays_per_side: 16", "rays_per_side: 65025, element_size: off, replicates: 1"), "x.yaml");
   const RunEstimate est = estimate_run(x);
   // 40 leaves + 16 ground facets, two sides each, 65025 rays per side; rays are cast from 96 of the sides
-  // (not the soil's black backs), a 4-byte target and list entry per ray.
+  // (not the soil's black backs): a 4-byte target per ray, all of them in one batch of 4-byte sources while
+  // they are coded (fewer than 2^24), and 2.4 bytes a ray of coded list.
   EXPECT_EQ(est.form_factor_rays, (2u * 40 + 16) * 65025);
-  EXPECT_GE(est.form_factor_bytes, (2u * 40 + 16) * 65025 * 8);
-  EXPECT_LE(est.form_factor_bytes, (2u * 40 + 16) * 65025 * 8 + (1u << 20));
+  EXPECT_GE(est.form_factor_bytes, (2u * 40 + 16) * 65025 * 104 / 10);
+  EXPECT_LE(est.form_factor_bytes, (2u * 40 + 16) * 65025 * 104 / 10 + (1u << 20));
   // Two replicates (the default) cast about the same rays in all, 32,513 per side each (a 181 x 180 grid),
-  // and hold about the same hit lists; the second builds its lists beside the first's, from its own targets
-  // (half of one replicate's): three quarters of one replicate's peak.
+  // and hold about the same coded lists; the second builds its lists beside the first's, from its own targets
+  // and sources (half of one replicate's): (2 x 2.4 + 8) / 2 of 10.4 bytes a ray, 0.615 of one replicate's peak.
   const Experiment two = parse_experiment(replace_once(base, "rays_per_side: 16", "rays_per_side: 65025, element_size: off"), "x.yaml");
   EXPECT_EQ(two.replicates, 2);
   const RunEstimate est2 = estimate_run(two);
   EXPECT_EQ(est2.form_factor_rays, 2u * (2 * 40 + 16) * 181 * 180);
-  EXPECT_NEAR(double(est2.form_factor_bytes), 0.75 * double(est.form_factor_bytes), 0.01 * double(est.form_factor_bytes));
+  EXPECT_NEAR(double(est2.form_factor_bytes), 0.615 * double(est.form_factor_bytes), 0.01 * double(est.form_factor_bytes));
   set_memory_cap(16u << 20);
   try {
     run_experiment(two, {temp_dir("capped2") / "out", false});
@@ -157,7 +158,7 @@ TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
   } catch (const LimitError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("the run (estimate: 56 patches, "), std::string::npos) << m;
-    EXPECT_NE(m.find("; form factors 47.6 MB for 112 patch sides x 65025 rays) needs about"), std::string::npos) << m;
+    EXPECT_NE(m.find("; form factors 61.9 MB for 112 patch sides x 65025 rays) needs about"), std::string::npos) << m;
     EXPECT_NE(m.find("more than the cap of 16.0 MB (--max-memory)"), std::string::npos) << m;
   }
   EXPECT_FALSE(fs::exists(out));  // refused before the folder is made

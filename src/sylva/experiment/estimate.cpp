@@ -81,10 +81,12 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
     e.form_factor_bytes = replicates * rays * coded_bytes_per_ray / 100 + build +
                           replicates * sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t)) +
                           patches * 2 * sizeof(std::uint32_t);
-    // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles;
-    // with replicates, four more for their mean and two for each replicate's exitances, kept for the BRF.
-    // Every rank holds them whole, and over several ranks one more to share them through.
-    e.solution_bytes = ((replicates > 1 ? 12 + 2 * replicates : 8) + (r_n > 1 ? 1 : 0)) * sides * bands * sizeof(double);
+    // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles (seven
+    // at once); with replicates, while the last one iterates, the sum of the others' four and two for each
+    // earlier replicate's exitances, kept for the BRF. Every rank holds them whole, and over several ranks one
+    // more to share them through.
+    e.solution_bytes =
+        ((replicates > 1 ? 7 + 4 + 2 * (replicates - 1) : 8) + (r_n > 1 ? 1 : 0)) * sides * bands * sizeof(double);
     e.form_factor_rays = emitting * k * replicates;
     e.sun_rays = patches * std::uint64_t(one.sun_samples) * replicates;
     e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray

@@ -200,15 +200,18 @@ void plant_copies(Scene& scene, std::vector<PlantReport>& plants, std::span<cons
   for (std::size_t i = 0; i < grown; ++i) {
     if (of[i].empty()) continue;
     const PlantReport& proto = plants[i];
-    const std::size_t g = scene.add_copies(proto.first_patch, std::uint32_t(proto.end_patch - proto.first_patch), of[i]);
-    const Scene::CopyGroup& group = scene.copy_groups()[g];
+    // A plant that grew no patches has copies of none.
+    const auto count = std::uint32_t(proto.end_patch - proto.first_patch);
+    const std::size_t group = count ? scene.add_copies(proto.first_patch, count, of[i]) : 0;
+    const std::size_t first_copy = count ? scene.copy_groups()[group].first_copy : 0;
     for (std::size_t c = 0; c < of[i].size(); ++c) {
       PlantReport& r = copies[index_of[i][c] - grown];
       r = proto;
       r.plant = of[i][c].plant;
       r.base = {at[index_of[i][c]].x, at[index_of[i][c]].y, proto.base.z};
-      r.first_patch = scene.copies()[group.first_copy + 1 + c].first;
-      r.end_patch = r.first_patch + group.count;
+      if (count == 0) continue;
+      r.first_patch = scene.copies()[first_copy + 1 + c].first;
+      r.end_patch = r.first_patch + count;
     }
   }
   parallel_for(copies.size(), [&](std::size_t k) { measure_plant(scene, copies[k], leaf_component); }, 1);

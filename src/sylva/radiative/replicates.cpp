@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <sylva/core/error.hpp>
 #include <sylva/core/rng.hpp>
@@ -76,11 +77,13 @@ void SolutionAverage::add(RadiativeSolution r) {
   if (m.radiosity && r.radiosity) add_report(*m.radiosity, *r.radiosity);
 }
 
-RadiativeSolution SolutionAverage::mean() const {
+RadiativeSolution SolutionAverage::take_mean() {
   SYLVA_CHECK(m_sum.has_value(), "no replicates to average");
-  RadiativeSolution m = *m_sum;
-  if (m_count == 1) return m;
-  const double w = 1.0 / double(m_count);
+  RadiativeSolution m = std::move(*m_sum);
+  m_sum.reset();
+  const std::size_t count = std::exchange(m_count, 0);
+  if (count == 1) return m;
+  const double w = 1.0 / double(count);
   for (std::vector<double>* v : {&m.irradiance, &m.direct_irradiance, &m.exitance, &m.first_exitance})
     for (double& e : *v) e *= w;
   for (float& e : m.sunlit) e = float(e * w);

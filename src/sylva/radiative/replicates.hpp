@@ -23,8 +23,9 @@ class SolutionAverage {
  public:
   void add(RadiativeSolution solution);
   std::size_t count() const { return m_count; }
-  // Throws InternalError when nothing was added.
-  RadiativeSolution mean() const;
+  // The mean, taken out of the average (which is empty after it, so that the sum is not copied). Throws
+  // InternalError when nothing was added.
+  RadiativeSolution take_mean();
 
  private:
   std::optional<RadiativeSolution> m_sum;

@@ -18,14 +18,16 @@ RadiativeSolution ReplicatedRadiositySolver::solve(const RadiativeScene& scene, 
   SolutionAverage mean;
   for (const auto& solver : m_solvers) {
     RadiativeSolution r = solver->solve(scene, views);
-    mean.add(r);
     // What the sensor reads of a replicate: its exitances (and the re-emission shares); the irradiances
-    // are in the mean only.
-    r.irradiance = {};
-    r.direct_irradiance = {};
-    m_last.push_back(std::move(r));
+    // are in the mean only. The replicate goes into the mean without a copy of its irradiances.
+    std::vector<double> irradiance = std::move(r.irradiance), direct = std::move(r.direct_irradiance);
+    RadiativeSolution kept = r;
+    r.irradiance = std::move(irradiance);
+    r.direct_irradiance = std::move(direct);
+    mean.add(std::move(r));
+    m_last.push_back(std::move(kept));
   }
-  return mean.mean();
+  return mean.take_mean();
 }
 
 }  // namespace sylva

@@ -52,7 +52,8 @@ TEST(Replicates, TheMeanSolutionAveragesEveryFieldAndSumsTheWork) {
   mean.add(solution(0.2, 0.5, 0.3, 100));
   mean.add(solution(0.4, 1.0, 0.5, 120));
   EXPECT_EQ(mean.count(), 2u);
-  const RadiativeSolution m = mean.mean();
+  const RadiativeSolution m = mean.take_mean();
+  EXPECT_EQ(mean.count(), 0u);  // taken out, not copied
   for (const std::vector<double>* v : {&m.irradiance, &m.direct_irradiance, &m.exitance, &m.first_exitance})
     for (double x : *v) EXPECT_NEAR(x, 0.3, 1e-15);
   EXPECT_NEAR(m.sunlit[0], 0.75, 1e-7);
@@ -63,7 +64,7 @@ TEST(Replicates, TheMeanSolutionAveragesEveryFieldAndSumsTheWork) {
   EXPECT_EQ(m.radiosity->form_factor_rays, 220u);  // the rays of both
   EXPECT_EQ(m.radiosity->rays_per_side, 72);
   EXPECT_EQ(m.radiosity->iterations, 120);  // the longer of the two
-  EXPECT_NE(error_of([] { SolutionAverage().mean(); }).find("no replicates to average"), std::string::npos);
+  EXPECT_NE(error_of([] { SolutionAverage().take_mean(); }).find("no replicates to average"), std::string::npos);
 }
 
 TEST(Replicates, TheSolutionsNoiseIsPooledOverViewsAndAddedToTheSensors) {

@@ -360,12 +360,35 @@ void add_discs(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud
   c.primitives += c.ghost_discs.size();
 }
 
+// An instance of `scene` at x -> rotation x + shift (m, local frame) and, in a periodic scene, at the images
+// of it whose box (`placed`, around the instance) crosses the tile's walls: each recorded as `in` with its
+// shift in tiles, under the next geometry id, holding `primitives` primitives.
+void place_instances(Caster& c, const Tile& tile, RTCScene scene, const Mat3& rotation, const Vec3& shift, const Bounds& placed,
+                     bool periodic, Instance in, std::size_t primitives) {
+  const auto place = [&](int i, int j) {
+    RTCGeometry inst = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, scene);
+    const Mat3& r = rotation;
+    // Column-major 3x4 affine map: the rotation's columns, then the shift (and the image's).
+    const float xfm[12] = {float(r.m[0][0]), float(r.m[1][0]), float(r.m[2][0]), float(r.m[0][1]), float(r.m[1][1]),
+                           float(r.m[2][1]), float(r.m[0][2]), float(r.m[1][2]), float(r.m[2][2]),
+                           float(shift.x + i * tile.size_x()), float(shift.y + j * tile.size_y()), float(shift.z)};
+    rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    attach(c, inst, geom_first_instance + unsigned(c.instances.size()));
+    in.dx = std::int16_t(i);
+    in.dy = std::int16_t(j);
+    c.instances.push_back(in);
+    c.primitives += primitives;
+  };
+  place(0, 0);
+  if (periodic) for_each_image(tile, placed.lo, placed.hi, place);
+}
+
 // Each instanceable cloud: one Embree scene of its leaves in its own frame, instanced at every position
 // and, in a periodic scene, at the images of the positions whose leaves cross the tile walls.
 void add_clouds(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud_ok, bool periodic) {
   const Tile& tile = s.tile();
   const auto discs = s.discs();
-  unsigned next_geom = geom_first_instance + unsigned(c.instances.size());
   for (std::size_t k = 0; k < cloud_ok.size(); ++k) {
     if (!cloud_ok[k]) continue;
     const Scene::DiscCloud& cl = s.disc_clouds()[k];
@@ -390,19 +413,11 @@ void add_clouds(Caster& c, const Scene& s, const std::vector<std::uint8_t>& clou
     }
     for (std::size_t m = 0; m < cl.origins.size(); ++m) {
       const Vec3 at = cl.origins[m];
-      auto place = [&](int i, int j) {
-        RTCGeometry inst = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_INSTANCE);
-        rtcSetGeometryInstancedScene(inst, cs);
-        // Column-major 3x4 affine map: a translation to the position (and its image).
-        const float xfm[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, float(at.x + i * tile.size_x()), float(at.y + j * tile.size_y()),
-                               float(at.z)};
-        rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
-        attach(c, inst, next_geom++);
-        c.instances.push_back({cl.first_disc + std::uint32_t(m) * cl.leaves, std::int16_t(i), std::int16_t(j), false});
-        c.primitives += cl.leaves;
-      };
-      place(0, 0);
-      if (periodic) for_each_image(tile, lo + at, hi + at, place);
+      Bounds placed;
+      placed.extend(lo + at);
+      placed.extend(hi + at);
+      place_instances(c, tile, cs, Mat3{}, at, placed, periodic, {cl.first_disc + std::uint32_t(m) * cl.leaves, 0, 0, false},
+                      cl.leaves);
     }
   }
 }
@@ -442,9 +457,8 @@ RTCScene group_scene(Caster& c, const Scene& s, const Scene::CopyGroup& g, Bound
 
 // Each repeated group: its prototype's triangles once, instanced at every copy (the prototype's own place
 // included) and, in a periodic scene, at the images of the copies that cross the tile walls.
-void add_copies(Caster& c, const Scene& s, bool periodic) {
+void add_copy_instances(Caster& c, const Scene& s, bool periodic) {
   const Tile& tile = s.tile();
-  unsigned next_geom = geom_first_instance + unsigned(c.instances.size());
   for (const Scene::CopyGroup& g : s.copy_groups()) {
     Bounds box;
     RTCScene gs = group_scene(c, s, g, box);
@@ -453,21 +467,7 @@ void add_copies(Caster& c, const Scene& s, bool periodic) {
       Bounds placed;  // the prototype's box, placed: a box around the copy
       for (int corner = 0; corner < 8; ++corner)
         placed.extend(pl.apply({corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y, corner & 4 ? box.hi.z : box.lo.z}));
-      auto place = [&](int i, int j) {
-        RTCGeometry inst = rtcNewGeometry(c.device, RTC_GEOMETRY_TYPE_INSTANCE);
-        rtcSetGeometryInstancedScene(inst, gs);
-        const Mat3& r = pl.rotation;
-        // Column-major 3x4 affine map: the rotation's columns, then the shift (and the image's).
-        const float xfm[12] = {float(r.m[0][0]), float(r.m[1][0]), float(r.m[2][0]), float(r.m[0][1]), float(r.m[1][1]),
-                               float(r.m[2][1]), float(r.m[0][2]), float(r.m[1][2]), float(r.m[2][2]),
-                               float(pl.shift.x + i * tile.size_x()), float(pl.shift.y + j * tile.size_y()), float(pl.shift.z)};
-        rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
-        attach(c, inst, next_geom++);
-        c.instances.push_back({m, std::int16_t(i), std::int16_t(j), true});
-        c.primitives += g.triangles;
-      };
-      place(0, 0);
-      if (periodic) for_each_image(tile, placed.lo, placed.hi, place);
+      place_instances(c, tile, gs, pl.rotation, pl.shift, placed, periodic, {m, 0, 0, true}, g.triangles);
     }
   }
 }
@@ -493,7 +493,7 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
   const std::vector<std::uint8_t> in_group = grouped_triangles(s);
   add_triangles(*c, s, in_group);
   if (periodic) add_triangle_images(*c, s, in_group);
-  add_copies(*c, s, periodic);
+  add_copy_instances(*c, s, periodic);
   // Discs of clouds that are still exact copies go in once, as instances; all others one by one.
   const std::vector<std::uint8_t> cloud_ok = s.instanced_clouds();
   add_discs(*c, s, cloud_ok, periodic);

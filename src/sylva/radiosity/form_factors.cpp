@@ -207,10 +207,9 @@ void reserve_lists(UninitVector<std::uint16_t>& lists, std::uint64_t entries) {
 // all the targets (a stream) and counts and places only its own receivers' rays (the random writes), so the
 // result does not depend on the threads. The receivers are placed in batches of at most a 16th of the rays
 // (and at least 2^24), each coded before the next, so that beside the targets only one batch's sources are
-// held in four bytes. slot_of maps a target side to its slot. The targets are gone on return; returns the
-// rays that reached a side.
+// held in four bytes. slot_of maps a target side to its slot. The targets are gone on return.
 template <typename SlotOf>
-std::uint64_t invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
+void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
                              std::vector<std::uint64_t>& offsets, UninitVector<std::uint16_t>& lists) {
   const std::size_t slots = rays.size();
   const std::size_t parts = std::min<std::size_t>(slots, std::size_t(std::max(1, thread_count())));
@@ -251,7 +250,6 @@ std::uint64_t invert_targets(UninitVector<std::uint32_t>& targets, const std::ve
   }
   lists.resize(at);
   UninitVector<std::uint32_t>().swap(targets);
-  return entries;
 }
 
 }  // namespace
@@ -322,8 +320,8 @@ std::vector<std::vector<std::uint64_t>> send_to_receivers(const PatchPartition& 
 }
 
 // Per-receiver coded lists of the received (receiver, source) slot pairs, sources in increasing order as on
-// one rank; offsets over this rank's slots only (from its first slot). Returns the rays received.
-std::uint64_t invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received,
+// one rank; offsets over this rank's slots only (from its first slot).
+void invert_received(const PatchPartition& part, std::vector<std::vector<std::uint64_t>>& received,
                               std::vector<std::uint64_t>& offsets, UninitVector<std::uint16_t>& lists) {
   const std::size_t first_slot = 2 * part.begin(), slots = 2 * part.own_patches();
   std::vector<std::uint64_t> first(slots + 1, 0);
@@ -343,7 +341,6 @@ std::uint64_t invert_received(const PatchPartition& part, std::vector<std::vecto
   offsets.assign(slots + 1, 0);
   reserve_lists(lists, first[slots]);
   lists.resize(code_lists(0, slots, first_slot, first, sources.data(), 0, offsets, lists));
-  return first[slots];
 }
 
 }  // namespace
@@ -391,13 +388,13 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
   ff.m_seconds_casting = std::chrono::duration<double>(t1 - t0).count();
   for (std::size_t s = 0; s < sides; ++s) ff.m_total_rays += ff.m_rays[s];
   if (!split) {
-    ff.m_entries = invert_targets(
+    invert_targets(
         targets, ff.m_rays, k, [&](std::uint32_t side) { return ff.slot_of(side); }, ff.m_offsets, ff.m_lists);
   } else {
     std::vector<std::vector<std::uint64_t>> received = send_to_receivers(*partition, targets, ff.m_rays, k);
     for (std::size_t r = 0; r < received.size(); ++r)
       if (int(r) != ranks().rank()) ff.m_exchanged += received[r].size() * sizeof(std::uint64_t);
-    ff.m_entries = invert_received(*partition, received, ff.m_offsets, ff.m_lists);
+    invert_received(*partition, received, ff.m_offsets, ff.m_lists);
     ff.m_first_slot = 2 * partition->begin();
   }
   ff.m_seconds_inversion = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -412,11 +409,6 @@ std::vector<std::uint32_t> FormFactors::incoming(std::uint32_t side) const {
   return out;
 }
 
-std::size_t FormFactors::incoming_count(std::size_t slot) const {
-  std::size_t n = 0;
-  for_each_source(slot, [&](std::uint32_t) { ++n; });
-  return n;
-}
 
 double FormFactors::factor(std::uint32_t from, std::uint32_t to) const {
   const std::uint32_t f = slot_of(from);

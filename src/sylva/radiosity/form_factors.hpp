@@ -101,11 +101,8 @@ class FormFactors {
       fn(std::uint32_t(source));
     }
   }
-  // The number of rays that reached `slot` (a walk through its list).
-  std::size_t incoming_count(std::size_t slot) const;
-  // Bytes of the lists alone, and the rays they hold (reaching a side).
+  // Bytes of the lists alone.
   std::size_t list_bytes() const { return m_lists.size() * sizeof(std::uint16_t); }
-  std::uint64_t list_entries() const { return m_entries; }
   // F(from -> to) estimated from the lists.
   double factor(std::uint32_t from, std::uint32_t to) const;
 
@@ -139,7 +136,6 @@ class FormFactors {
   std::vector<std::uint64_t> m_offsets;    // per slot of this rank's (from m_first_slot), and one past the end: into m_lists
   std::size_t m_first_slot = 0;
   UninitVector<std::uint16_t> m_lists;     // the receivers' delta-coded source slots, one after the other
-  std::uint64_t m_entries = 0;
   std::vector<std::uint16_t> m_rays, m_sky, m_lost, m_returned;  // per slot
   std::uint64_t m_total_rays = 0, m_buried = 0, m_exchanged = 0;
   double m_seconds_casting = 0, m_seconds_inversion = 0;

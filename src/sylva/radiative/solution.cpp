@@ -36,17 +36,19 @@ std::vector<std::vector<double>> absorbed_by_component(const RadiativeScene& sce
 }
 
 PatchOptics::PatchOptics(const RadiativeScene& scene) : bands(scene.bands().size()) {
-  const std::size_t n = scene.geometry().patch_count();
-  for (auto* v : {&rf, &tf, &rb, &tb}) v->resize(n * bands);
-  for (std::size_t i = 0; i < n; ++i) {
-    const ComponentOptics& c = scene.optics_of(PatchId(i));
+  const std::size_t n = scene.geometry().patch_count(), slots = scene.optics_slots();
+  for (auto* v : {&rf, &tf, &rb, &tb}) v->resize(slots * bands);
+  for (std::size_t s = 0; s < slots; ++s) {
+    const ComponentOptics& c = scene.slot_optics(s);
     for (std::size_t k = 0; k < bands; ++k) {
-      rf[i * bands + k] = c.front.reflectance[k];
-      tf[i * bands + k] = c.front.transmittance[k];
-      rb[i * bands + k] = c.back.reflectance[k];
-      tb[i * bands + k] = c.back.transmittance[k];
+      rf[s * bands + k] = c.front.reflectance[k];
+      tf[s * bands + k] = c.front.transmittance[k];
+      rb[s * bands + k] = c.back.reflectance[k];
+      tb[s * bands + k] = c.back.transmittance[k];
     }
   }
+  slot.resize(n);
+  for (std::size_t i = 0; i < n; ++i) slot[i] = std::uint32_t(scene.optics_slot(PatchId(i)));
 }
 
 }  // namespace sylva

@@ -47,7 +47,9 @@ int main(int argc, char** argv) {
     const Experiment x = load_experiment(f);
     const auto t0 = std::chrono::steady_clock::now();
     x.world.caster();  // built on first use: inside the timing, as before
-    RadiositySolver solver(x.radiosity);
+    RadiosityOptions options = x.radiosity;
+    options.keep_form_factors = true;  // read below
+    RadiositySolver solver(options);
     const RadiativeSolution r = solver.solve(x.world);
     const RadiosityReport& rad = *r.radiosity;
     const std::size_t patches = x.world.geometry().patch_count();

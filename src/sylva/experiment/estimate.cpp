@@ -1,5 +1,8 @@
 #include <sylva/experiment/estimate.hpp>
 
+#include <algorithm>
+#include <iterator>
+
 #include <fmt/format.h>
 
 #include <sylva/core/distributed.hpp>
@@ -52,6 +55,51 @@ std::uint64_t emitting_sides(const RadiativeScene& world) {
   return n;
 }
 
+// The hit-list radiosity's memory beside the scene at its peak, as the form factors' part and the rest.
+struct RadiosityPeak {
+  std::uint64_t form_factors = 0, solution = 0;
+};
+
+// A radiosity run (radiosity/solver.hpp, replicates.hpp) passes through three phases, and the last replicate's
+// are the largest. Per replicate (each with its share of the rays per side):
+// - its form factors are built: a 4-byte target per emitted ray while casting, then the delta-coded lists
+//   beside them (counted as if every ray reached a side: an upper bound) and one batch of receivers' sources
+//   in four bytes while they are coded (FormFactors::build), and per slot its offsets and counts. Over N ranks
+//   a rank casts its 1/N of the rays and keeps the lists of its 1/N of the receivers, but while they are
+//   exchanged it holds its rays as (receiver, source) pairs both sent and received: 16 bytes a ray.
+// - it iterates over its lists with four per-side arrays of doubles (irradiance, exitance, the order's
+//   exitance and its flux; over several ranks every rank holds them whole, and one more to share them).
+// - at the end, the solution's four (with E_dir and B1), and with R >= 2 replicates each one's exitance and
+//   B1 for the BRF; the lists are released unless the run keeps them (a sweep).
+// Between replicates the sum's irradiance and exitance and each earlier replicate's exitance are held, and
+// every replicate's solver keeps its sunlit fractions (a float and two doubles a patch).
+RadiosityPeak radiosity_peak(const Experiment& x) {
+  const Scene& s = x.world.geometry();
+  const std::uint64_t patches = s.patch_count(), sides = 2 * patches, bands = x.bands.size();
+  const std::uint64_t array = sides * bands * sizeof(double);
+  const auto [nx, ny] = stratified_grid(x.radiosity_replicate(0).form_factors.rays_per_side);
+  const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
+  const std::uint64_t r_n = std::uint64_t(ranks().size());
+  const std::uint64_t rays = (emitting_sides(x.world) * k + r_n - 1) / r_n, target = sizeof(std::uint32_t);
+  const std::uint64_t batch = std::min(rays, std::max(rays / 16, std::uint64_t(1) << 24));
+  const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * target + batch * target;
+  const std::uint64_t lists = rays * coded_bytes_per_ray / 100 + sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t));
+  const std::uint64_t slots = patches * 2 * sizeof(std::uint32_t);  // the spatial order's maps
+  const std::uint64_t earlier_lists = x.radiosity.keep_form_factors ? (replicates - 1) * lists : 0;
+  const std::uint64_t held = (replicates > 1 ? 2 + (replicates - 1) : 0) * array;
+  const std::uint64_t sunlit = replicates * patches * (sizeof(float) + 2 * sizeof(double));
+  const std::uint64_t iteration = (4 + (r_n > 1 ? 1 : 0)) * array + patches * sizeof(double);  // and the areas
+  const std::uint64_t end = (replicates > 1 ? 4 + 2 * replicates : 4) * array;
+  const RadiosityPeak phases[] = {
+      {earlier_lists + lists + build + slots, held + sunlit},
+      {earlier_lists + lists + slots, held + sunlit + iteration},
+      {x.radiosity.keep_form_factors ? replicates * lists : 0, end + sunlit},
+  };
+  return *std::max_element(std::begin(phases), std::end(phases), [](const RadiosityPeak& a, const RadiosityPeak& b) {
+    return a.form_factors + a.solution < b.form_factors + b.solution;
+  });
+}
+
 }  // namespace
 
 RunEstimate estimate_run(const Experiment& x) { return estimate_run(x, x.outputs); }
@@ -64,30 +112,13 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
                   s.outlines().size() * sizeof(std::uint32_t) + s.copies().size() * sizeof(Scene::Copy) + ray_caster_bytes(s);
   if (x.solver != SolverKind::photon) {
+    const RadiosityPeak peak = radiosity_peak(x);
+    e.form_factor_bytes = peak.form_factors;
+    e.solution_bytes = peak.solution;
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
     const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
-    // Per replicate (each with its share of the rays per side), every emitted ray's 4-byte target while casting,
-    // then the delta-coded lists beside them (counted as if every ray reached a side: an upper bound) and one
-    // batch of receivers' sources in four bytes while they are coded (FormFactors::build); every replicate
-    // keeps its lists for the next solve of the same geometry, and per slot its offsets and counts. Over R
-    // ranks a rank casts its 1/R of the rays and keeps the lists of its 1/R of the receivers, but while they
-    // are exchanged it holds its rays as (receiver, source) pairs both sent and received: 16 bytes a ray.
-    const std::uint64_t r_n = std::uint64_t(ranks().size());
-    const std::uint64_t emitting = emitting_sides(x.world);
-    const std::uint64_t rays = (emitting * k + r_n - 1) / r_n, target = sizeof(std::uint32_t);
-    const std::uint64_t batch = std::min(rays, std::max(rays / 16, std::uint64_t(1) << 24));
-    const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * target + batch * target;
-    e.form_factor_bytes = replicates * rays * coded_bytes_per_ray / 100 + build +
-                          replicates * sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t)) +
-                          patches * 2 * sizeof(std::uint32_t);
-    // Irradiance, exitance, direct terms and the iteration's increments: about eight arrays of doubles (seven
-    // at once); with replicates, while the last one iterates, the sum of the others' four and two for each
-    // earlier replicate's exitances, kept for the BRF. Every rank holds them whole, and over several ranks one
-    // more to share them through.
-    e.solution_bytes =
-        ((replicates > 1 ? 7 + 4 + 2 * (replicates - 1) : 8) + (r_n > 1 ? 1 : 0)) * sides * bands * sizeof(double);
-    e.form_factor_rays = emitting * k * replicates;
+    e.form_factor_rays = emitting_sides(x.world) * k * replicates;
     e.sun_rays = patches * std::uint64_t(one.sun_samples) * replicates;
     e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray
   }

@@ -14,8 +14,11 @@ namespace sylva {
 
 struct RunEstimate {
   std::uint64_t scene_bytes = 0;         // patches, triangles, discs, and the ray caster's acceleration structure
-  std::uint64_t form_factor_bytes = 0;   // peak while the hit lists are built (per-ray targets and the lists)
-  std::uint64_t solution_bytes = 0;      // per-side, per-band arrays of the radiosity solution and its iteration
+  // Radiosity's peak beside the scene (the largest of its phases: the lists built, the iteration, the end;
+  // estimate.cpp), as what the form factors hold then (per-ray targets and the lists) and the rest (the
+  // solution's and the iteration's per-side, per-band arrays, the sunlit fractions).
+  std::uint64_t form_factor_bytes = 0;
+  std::uint64_t solution_bytes = 0;
   std::uint64_t photon_bytes = 0;        // photon tallies (per view, per patch side, per band and batch)
   // The writers' own (after the solve, when the hit lists are gone): per-patch sums of split elements for
   // patches.csv, the pictures' pixels, and the streaming writers' buffers.

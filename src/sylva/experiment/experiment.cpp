@@ -186,6 +186,7 @@ Illumination read_light(YamlMap& top, const BandSet& bands) {
 
 void read_solvers(YamlMap& top, Experiment& x) {
   x.radiosity.form_factors.seed = x.seed;
+  x.radiosity.keep_form_factors = false;  // a run solves once (a sweep that solves again keeps them)
   if (top.has("radiosity")) {
     YamlMap r = top.map("radiosity");
     x.radiosity.form_factors.rays_per_side = int(r.get_number_or("rays_per_side", 64, 1, 65025));

@@ -150,6 +150,7 @@ SweepPart run_combinations(const YamlMap& top, const std::string& text, const st
     root.remove("sweep");
     for (std::size_t a = 0; a < axes.size(); ++a) set_path(root, axes[a].key, axes[a].values[at[a]]);
     Experiment x = parse_experiment(root, text, file.string());
+    x.radiosity.keep_form_factors = true;  // the next combination may solve the same geometry
     x.path = file;
     x.name = file.stem().string();
     const std::string key = scene_key_of(root, x);

@@ -38,6 +38,12 @@ void scale_energy(EnergyBudget& e, double w) {
   });
 }
 
+// The direct sun's terms, E_dir and B1.
+void add_direct_fields(RadiativeSolution& sum, const RadiativeSolution& r) {
+  add_scaled(sum.direct_irradiance, r.direct_irradiance, 1.0);
+  add_scaled(sum.first_exitance, r.first_exitance, 1.0);
+}
+
 void add_report(RadiosityReport& sum, const RadiosityReport& r) {
   sum.rays_per_side += r.rays_per_side;
   sum.iterations = std::max(sum.iterations, r.iterations);
@@ -59,29 +65,42 @@ std::uint64_t replicate_seed(std::uint64_t seed, int replicate) {
   return replicate == 0 ? seed : mix64(seed ^ mix64(0x7265706c6963ULL + std::uint64_t(replicate)));
 }
 
-void SolutionAverage::add(RadiativeSolution r) {
+void SolutionAverage::add(RadiativeSolution&& r) {
+  if (m_sum) return add(static_cast<const RadiativeSolution&>(r));
+  ++m_count;
+  m_sum = std::move(r);
+}
+
+void SolutionAverage::add(const RadiativeSolution& r) {
   ++m_count;
   if (!m_sum) {
-    m_sum = std::move(r);
+    m_sum = r;
     return;
   }
   RadiativeSolution& m = *m_sum;
   SYLVA_CHECK(m.exitance.size() == r.exitance.size() && m.sunlit.size() == r.sunlit.size(),
               "replicates of different scenes");
   add_scaled(m.irradiance, r.irradiance, 1.0);
-  add_scaled(m.direct_irradiance, r.direct_irradiance, 1.0);
   add_scaled(m.exitance, r.exitance, 1.0);
-  add_scaled(m.first_exitance, r.first_exitance, 1.0);
+  add_direct_fields(m, r);
   for (std::size_t p = 0; p < m.sunlit.size(); ++p) m.sunlit[p] += r.sunlit[p];
   add_energy(m.energy, r.energy);
   if (m.radiosity && r.radiosity) add_report(*m.radiosity, *r.radiosity);
+}
+
+void SolutionAverage::add_direct_terms(const RadiativeSolution& terms) {
+  SYLVA_CHECK(m_sum.has_value() && m_direct_terms < m_count, "direct terms of {} solutions for {} added", m_direct_terms + 1,
+              m_count);
+  ++m_direct_terms;
+  add_direct_fields(*m_sum, terms);
 }
 
 RadiativeSolution SolutionAverage::take_mean() {
   SYLVA_CHECK(m_sum.has_value(), "no replicates to average");
   RadiativeSolution m = std::move(*m_sum);
   m_sum.reset();
-  const std::size_t count = std::exchange(m_count, 0);
+  const std::size_t count = std::exchange(m_count, 0), direct_terms = std::exchange(m_direct_terms, 0);
+  SYLVA_CHECK(direct_terms == 0 || direct_terms == count, "direct terms of {} solutions of {}", direct_terms, count);
   if (count == 1) return m;
   const double w = 1.0 / double(count);
   for (std::vector<double>* v : {&m.irradiance, &m.direct_irradiance, &m.exitance, &m.first_exitance})

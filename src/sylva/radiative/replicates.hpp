@@ -21,7 +21,13 @@ std::uint64_t replicate_seed(std::uint64_t seed, int replicate);
 // rays, rays per side and seconds; its iterations and hit-list bytes are the largest replicate's.
 class SolutionAverage {
  public:
-  void add(RadiativeSolution solution);
+  // The first solution added becomes the sum, moved or copied; the others are added to it. A per-side field
+  // a solution lacks (empty) adds nothing.
+  void add(RadiativeSolution&& solution);
+  void add(const RadiativeSolution& solution);
+  // Adds the direct sun's terms (direct_irradiance and first_exitance) of a solution added without them: one
+  // call per solution added, in the order they were added, so that the sums are those add() would make.
+  void add_direct_terms(const RadiativeSolution& terms);
   std::size_t count() const { return m_count; }
   // The mean, taken out of the average (which is empty after it, so that the sum is not copied). Throws
   // InternalError when nothing was added.
@@ -29,7 +35,7 @@ class SolutionAverage {
 
  private:
   std::optional<RadiativeSolution> m_sum;
-  std::size_t m_count = 0;
+  std::size_t m_count = 0, m_direct_terms = 0;
 };
 
 // Puts the solution's noise into BRFs taken from the mean of R >= 2 replicates, each band carrying the

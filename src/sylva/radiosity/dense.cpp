@@ -256,7 +256,7 @@ RadiativeSolution DenseRadiositySolver::solve(const RadiativeScene& scene, std::
   // Sources, as the hit-list solver takes them: the direct sun on each side and the sky it sees.
   std::vector<double> h0;
   RadiativeSolution sol =
-      radiosity_detail::begin_solution(scene, optics, sun, [&](std::size_t s) { return m_sky_share[s]; }, h0);
+      radiosity_detail::begin_solution(scene, sun, [&](std::size_t s) { return m_sky_share[s]; }, h0);
   sol.solver = name();
   RadiosityReport& rep = sol.radiosity.emplace();
   rep.rays_per_side = m_rays_per_side;
@@ -294,7 +294,7 @@ RadiativeSolution DenseRadiositySolver::solve(const RadiativeScene& scene, std::
   state.budget(m_sky_share, m_lost_share, sol.energy);
   sol.irradiance = std::move(state.h());
   sol.exitance = std::move(state.b());
-  radiosity_detail::end_solution(scene, optics, sol);
+  radiosity_detail::end_solution(scene, optics, sun, sol);
   rep.seconds_iteration = seconds_since(t0);
   return sol;
 }

@@ -18,14 +18,28 @@ RadiativeSolution ReplicatedRadiositySolver::solve(const RadiativeScene& scene, 
   SolutionAverage mean;
   for (const auto& solver : m_solvers) {
     RadiativeSolution r = solver->solve(scene, views);
-    // What the sensor reads of a replicate: its exitances (and the re-emission shares); the irradiances
-    // are in the mean only. The replicate goes into the mean without a copy of its irradiances.
-    std::vector<double> irradiance = std::move(r.irradiance), direct = std::move(r.direct_irradiance);
-    RadiativeSolution kept = r;
+    // Held from one replicate to the next: the sum's irradiance and exitance, and each replicate's exitance
+    // (what the sensor reads of it). The direct sun's terms are made again at the end from each solver's
+    // sunlit fractions, so they are not held through the next replicate's form factors and iteration.
+    for (std::vector<double>* v : {&r.direct_irradiance, &r.first_exitance}) std::vector<double>().swap(*v);
+    std::vector<double> irradiance = std::move(r.irradiance), exitance = std::move(r.exitance);
+    RadiativeSolution kept = r;  // the replicate's small fields
     r.irradiance = std::move(irradiance);
-    r.direct_irradiance = std::move(direct);
-    mean.add(std::move(r));
+    r.exitance = std::move(exitance);
+    if (m_last.empty()) {
+      kept.exitance = r.exitance;
+      mean.add(std::move(r));
+    } else {
+      mean.add(r);
+      kept.exitance = std::move(r.exitance);
+    }
     m_last.push_back(std::move(kept));
+  }
+  for (std::size_t i = 0; i < m_solvers.size(); ++i) {
+    RadiativeSolution terms;
+    m_solvers[i]->add_direct_terms(scene, terms);
+    mean.add_direct_terms(terms);
+    m_last[i].first_exitance = std::move(terms.first_exitance);
   }
   return mean.take_mean();
 }

@@ -54,7 +54,22 @@ std::vector<double> patch_areas(const Scene& scene) {
   return area;
 }
 
-void end_solution(const RadiativeScene& scene, const PatchOptics& optics, RadiativeSolution& sol) {
+void add_direct_terms(const RadiativeScene& scene, const PatchOptics& optics, const DirectSun& sun, RadiativeSolution& sol) {
+  const std::size_t n = scene.geometry().patch_count(), nb = scene.bands().size();
+  const Illumination& light = scene.light();
+  sol.direct_irradiance.assign(2 * n * nb, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < nb; ++k) {
+      const double es = light.sun_normal_irradiance(k);
+      sol.direct_irradiance[(2 * i) * nb + k] = es * sun.cos_front[i];
+      sol.direct_irradiance[(2 * i + 1) * nb + k] = es * sun.cos_back[i];
+    }
+  sol.first_exitance.assign(2 * n * nb, 0.0);
+  scatter_all(optics, sol.direct_irradiance, sol.first_exitance);
+}
+
+void end_solution(const RadiativeScene& scene, const PatchOptics& optics, const DirectSun& sun, RadiativeSolution& sol) {
+  add_direct_terms(scene, optics, sun, sol);
   const Scene& g = scene.geometry();
   const std::size_t nb = optics.bands;
   sol.energy.absorbed.assign(g.components().size(), std::vector<double>(nb, 0.0));
@@ -71,20 +86,17 @@ void scatter_all(const PatchOptics& optics, const std::vector<double>& h, std::v
   });
 }
 
-void source_irradiance(const RadiativeScene& scene, const DirectSun& sun, const std::vector<double>& sky_view,
-                       std::vector<double>& direct, std::vector<double>& h0) {
+std::vector<double> source_irradiance(const RadiativeScene& scene, const DirectSun& sun, const std::vector<double>& sky_view) {
   const std::size_t n = scene.geometry().patch_count(), nb = scene.bands().size();
   const Illumination& light = scene.light();
-  direct.assign(2 * n * nb, 0.0);
-  h0.assign(2 * n * nb, 0.0);
+  std::vector<double> h0(2 * n * nb, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < nb; ++k) {
       const double es = light.sun_normal_irradiance(k), sky = light.sky_irradiance(k);
-      direct[(2 * i) * nb + k] = es * sun.cos_front[i];
-      direct[(2 * i + 1) * nb + k] = es * sun.cos_back[i];
-      h0[(2 * i) * nb + k] = direct[(2 * i) * nb + k] + sky * sky_view[2 * i];
-      h0[(2 * i + 1) * nb + k] = direct[(2 * i + 1) * nb + k] + sky * sky_view[2 * i + 1];
+      h0[(2 * i) * nb + k] = es * sun.cos_front[i] + sky * sky_view[2 * i];
+      h0[(2 * i + 1) * nb + k] = es * sun.cos_back[i] + sky * sky_view[2 * i + 1];
     }
+  return h0;
 }
 
 }  // namespace sylva::radiosity_detail

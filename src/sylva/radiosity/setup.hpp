@@ -52,26 +52,30 @@ void check_solvable(const RadiativeScene& scene);
 
 std::vector<double> patch_areas(const Scene& scene);
 
-// A solution begun: bands, sunlit fractions, the direct irradiance, the first-order exitance of the direct
-// sun (B1), and the energy's nominal and incident fluxes; h0 = E_dir + E_sky V per side, V = sky_view(side)
-// the side's sky view.
+// A solution begun: bands, sunlit fractions, and the energy's nominal and incident fluxes; h0 = E_dir + E_sky V
+// per side, V = sky_view(side) the side's sky view. The direct irradiance and B1 are made by end_solution, so
+// that the iteration does not hold them.
 template <typename SkyView>
-RadiativeSolution begin_solution(const RadiativeScene& scene, const PatchOptics& optics, const DirectSun& sun,
-                                 SkyView&& sky_view, std::vector<double>& h0);
+RadiativeSolution begin_solution(const RadiativeScene& scene, const DirectSun& sun, SkyView&& sky_view,
+                                 std::vector<double>& h0);
 
-// Ends it: absorbed flux per component from the final irradiance.
-void end_solution(const RadiativeScene& scene, const PatchOptics& optics, RadiativeSolution& solution);
+// Ends it: the direct sun's terms (the direct irradiance E_dir and its first-order exitance B1) and the absorbed
+// flux per component from the final irradiance.
+void end_solution(const RadiativeScene& scene, const PatchOptics& optics, const DirectSun& sun, RadiativeSolution& solution);
+
+// The direct sun's terms alone: `solution.direct_irradiance` and `solution.first_exitance` made from the
+// sunlit fractions, the same doubles end_solution makes.
+void add_direct_terms(const RadiativeScene& scene, const PatchOptics& optics, const DirectSun& sun, RadiativeSolution& solution);
 
 // B = S h over all patches, in parallel (PatchOptics::scatter).
 void scatter_all(const PatchOptics& optics, const std::vector<double>& h, std::vector<double>& b);
 
-// The sources of every side: `direct` = E_dir from the sun on its sunlit part, `h0` = E_dir + E_sky V.
-void source_irradiance(const RadiativeScene& scene, const DirectSun& sun, const std::vector<double>& sky_view,
-                       std::vector<double>& direct, std::vector<double>& h0);
+// The sources of every side, h0 = E_dir + E_sky V (E_dir from the sun on its sunlit part, V the sky view).
+std::vector<double> source_irradiance(const RadiativeScene& scene, const DirectSun& sun, const std::vector<double>& sky_view);
 
 template <typename SkyView>
-RadiativeSolution begin_solution(const RadiativeScene& scene, const PatchOptics& optics, const DirectSun& sun,
-                                 SkyView&& sky_view, std::vector<double>& h0) {
+RadiativeSolution begin_solution(const RadiativeScene& scene, const DirectSun& sun, SkyView&& sky_view,
+                                 std::vector<double>& h0) {
   const std::size_t sides = 2 * scene.geometry().patch_count();
   std::vector<double> view(sides);
   for (std::size_t s = 0; s < sides; ++s) view[s] = sky_view(s);
@@ -79,9 +83,10 @@ RadiativeSolution begin_solution(const RadiativeScene& scene, const PatchOptics&
   sol.bands = scene.bands();
   sol.patch_count = scene.geometry().patch_count();
   sol.sunlit = sun.sunlit;
-  source_irradiance(scene, sun, view, sol.direct_irradiance, h0);
+  h0 = source_irradiance(scene, sun, view);
+  std::vector<double>().swap(view);
   const Scene& g = scene.geometry();
-  const std::size_t n = g.patch_count(), nb = optics.bands;
+  const std::size_t n = g.patch_count(), nb = scene.bands().size();
   EnergyBudget& e = sol.energy;
   e.components.assign(g.components().begin(), g.components().end());
   e.nominal_incident.resize(nb);
@@ -95,8 +100,6 @@ RadiativeSolution begin_solution(const RadiativeScene& scene, const PatchOptics&
   e.reflected.assign(nb, 0.0);
   e.lost.assign(nb, 0.0);
   e.unconverged.assign(nb, 0.0);
-  sol.first_exitance.assign(sides * nb, 0.0);
-  scatter_all(optics, sol.direct_irradiance, sol.first_exitance);
   return sol;
 }
 

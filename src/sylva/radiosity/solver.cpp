@@ -27,15 +27,17 @@ using radiosity_detail::seconds_since;
 // exitance and irradiance, so that every rank holds the whole solution.
 class HitListIteration {
  public:
+  // h0: the sources' irradiance per side, which the first order scatters.
   HitListIteration(const FormFactors& ff, const PatchOptics& optics, const Scene& scene, const PatchPartition& part,
                    RadiativeSolution& sol, std::vector<double> h0)
       : m_ff(ff), m_optics(optics), m_part(part), m_sol(sol), m_first(part.begin()), m_n(part.own_patches()),
-        m_nb(optics.bands), m_area(m_n), m_dh(2 * m_n * m_nb), m_db(2 * m_n * m_nb, 0.0), m_exitance(2 * m_n * m_nb, 0.0) {
+        m_nb(optics.bands), m_area(m_n), m_irradiance(2 * m_n * m_nb) {
     for (std::size_t j = 0; j < m_n; ++j) m_area[j] = scene.patch(part.patch_at(m_first + j)).area;
     for (std::size_t l = 0; l < 2 * m_n; ++l)
-      std::copy_n(&h0[std::size_t(side_of(l)) * m_nb], m_nb, &m_dh[l * m_nb]);
+      std::copy_n(&h0[std::size_t(side_of(l)) * m_nb], m_nb, &m_irradiance[l * m_nb]);
     std::vector<double>().swap(h0);
-    m_irradiance = m_dh;
+    m_db.assign(2 * m_n * m_nb, 0.0);
+    m_exitance.assign(2 * m_n * m_nb, 0.0);
     m_flux.assign(2 * part.patch_count() * m_nb, 0.0);
     // Rays returned to the side they left (porous crown facets) are emitted again unchanged, a share f_s
     // of every emission, so the side's exitance is what it scatters over (1 - f_s): the geometric series of
@@ -50,16 +52,8 @@ class HitListIteration {
       m_re.resize(2 * m_n);
       for (std::size_t l = 0; l < 2 * m_n; ++l) m_re[l] = m_sol.re_emission[side_of(l)];
     }
-  }
-
-  // The exitance of the order whose irradiance is in dh, with what its sides emit again.
-  void scatter() {
-    for_own_patches(nullptr, 0, [&](std::size_t j, double*) {
-      m_optics.scatter_sides(m_part.patch_at(m_first + j), &m_dh[2 * j * m_nb], &m_db[2 * j * m_nb]);
-      if (m_re.empty()) return;
-      for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
-        for (std::size_t k = 0; k < m_nb; ++k) m_db[l * m_nb + k] *= m_re[l];
-    });
+    // The first order: the sources scattered.
+    for_own_patches(nullptr, 0, [&](std::size_t j, double*) { scatter(j, &m_irradiance[2 * j * m_nb]); });
   }
 
   // Adds the order's exitance to the solution; true when its relative size is below the tolerance in every
@@ -82,7 +76,7 @@ class HitListIteration {
   }
 
   // Sends the order's exitance along the rays: to the sky and the bottom (the budget), and to every side
-  // they reached (the next order's irradiance).
+  // they reached, which scatters it: the next order's irradiance and exitance.
   void propagate() {
     // Each ray of side s carries db_s A_s / K_s.
     const auto escaped = sum_own_patches(2 * m_nb, [&](std::size_t j, double* out) {
@@ -120,7 +114,7 @@ class HitListIteration {
   // The solution's exitance and irradiance, per side (2 * patch + side bit), of every rank's patches. The
   // iteration's arrays are released first, so that the peak stays the iteration's.
   void finish() {
-    for (std::vector<double>* v : {&m_dh, &m_db, &m_flux}) std::vector<double>().swap(*v);
+    for (std::vector<double>* v : {&m_db, &m_flux}) std::vector<double>().swap(*v);
     m_sol.exitance = to_sides(std::move(m_exitance));
     m_sol.irradiance = to_sides(std::move(m_irradiance));
   }
@@ -177,24 +171,40 @@ class HitListIteration {
     return ranks().ordered_sum(partials, m_part.blocks(), width);
   }
 
-  // Every receiving side of this rank sums the flux of the rays that reached it.
+  // The exitance of patch j (counted from this rank's first) from the irradiance dh an order brings to its two
+  // sides (its front's bands, then its back's), with what its sides emit again.
+  void scatter(std::size_t j, const double* dh) {
+    m_optics.scatter_sides(m_part.patch_at(m_first + j), dh, &m_db[2 * j * m_nb]);
+    if (m_re.empty()) return;
+    for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
+      for (std::size_t k = 0; k < m_nb; ++k) m_db[l * m_nb + k] *= m_re[l];
+  }
+
+  // Every receiving side of this rank sums the flux of the rays that reached it (the order's irradiance,
+  // added to the solution's), and its patch scatters it at once: the order's irradiance is never stored
+  // whole, and the exitance it makes replaces the last order's, which the flux already carries.
   void gather() {
     const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk();
     parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      std::vector<double> acc(m_nb);
+      std::vector<double> dh(2 * m_nb);
       const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
       const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
-      for (std::size_t l = 2 * lo; l < 2 * hi; ++l) {
-        std::fill(acc.begin(), acc.end(), 0.0);
-        m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
-          const double* f = &m_flux[std::size_t(src) * m_nb];
-          for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
-        });
-        const double inv_a = 1.0 / m_area[l / 2];
-        for (std::size_t k = 0; k < m_nb; ++k) {
-          m_dh[l * m_nb + k] = acc[k] * inv_a;
-          m_irradiance[l * m_nb + k] += m_dh[l * m_nb + k];
+      for (std::size_t j = lo; j < hi; ++j) {
+        const double inv_a = 1.0 / m_area[j];
+        for (std::size_t side = 0; side < 2; ++side) {
+          double* acc = &dh[side * m_nb];
+          std::fill(acc, acc + m_nb, 0.0);
+          const std::size_t l = 2 * j + side;
+          m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
+            const double* f = &m_flux[std::size_t(src) * m_nb];
+            for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
+          });
+          for (std::size_t k = 0; k < m_nb; ++k) {
+            acc[k] *= inv_a;
+            m_irradiance[l * m_nb + k] += acc[k];
+          }
         }
+        scatter(j, dh.data());
       }
     });
   }
@@ -206,7 +216,8 @@ class HitListIteration {
   std::size_t m_first, m_n, m_nb;  // this rank's first position and patches; bands
   std::vector<double> m_area;      // of this rank's patches
   std::vector<double> m_re;        // per own slot, 1 / (1 - returned fraction), or empty
-  std::vector<double> m_dh, m_db, m_exitance, m_irradiance;  // per own slot and band
+  // Per own slot and band: the solution's irradiance and exitance, and the current order's exitance.
+  std::vector<double> m_irradiance, m_db, m_exitance;
   std::vector<double> m_flux;                                 // per slot of all patches and band
   std::vector<double> m_residual = std::vector<double>(m_nb, 1.0);
   std::uint64_t m_received = 0;
@@ -233,6 +244,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   const std::vector<std::uint8_t> emits = radiosity_detail::emitting_sides(scene);
   const PatchPartition& part = m_cache->partition(scene);
   if (m_cache->needs_form_factors(scene, emits) || m_ff_parts != part.parts()) {
+    m_ff.reset();  // not held beside the new ones
     const auto t0 = Clock::now();
     Progress progress("form factors",
                       std::uint64_t(2 * part.own_patches()) * std::min(65535, stratified_count(m_options.form_factors.rays_per_side)),
@@ -247,8 +259,8 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   const auto t0 = Clock::now();
 
   std::vector<double> h0;
-  RadiativeSolution sol = radiosity_detail::begin_solution(
-      scene, optics, sun, [&](std::size_t s) { return ff.sky_fraction(std::uint32_t(s)); }, h0);
+  RadiativeSolution sol =
+      radiosity_detail::begin_solution(scene, sun, [&](std::size_t s) { return ff.sky_fraction(std::uint32_t(s)); }, h0);
   sol.solver = name();
   RadiosityReport& rep = sol.radiosity.emplace();
   rep.rays_per_side = ff.rays_per_side();
@@ -258,13 +270,13 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   rep.form_factor_bytes = ff.memory_bytes();
   rep.seconds_form_factors = m_seconds_ff;
   rep.seconds_sun = m_cache->seconds_sun();
+  rep.exchanged_bytes_form_factors = ff.exchanged_bytes();
 
   HitListIteration orders(ff, optics, scene.geometry(), part, sol, std::move(h0));
   // first_exitance stays the first emission (the BRF sensor's single scattering at a point); what the
   // returns add to it is counted with the multiple scattering.
   Progress progress("radiosity", 0, "orders");
   for (int it = 1; it <= m_options.max_iterations; ++it) {
-    orders.scatter();
     const bool done = orders.add_order(m_options.tolerance);
     rep.iterations = it;
     progress.add(1);
@@ -275,18 +287,26 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
     orders.propagate();
   }
   progress.finish();
-  // The last order received and not yet scattered (not converged), or scattered and not propagated, is
-  // what the iteration did not follow further.
-  if (!rep.converged) orders.scatter();
+  // The last order received and scattered (not converged), or scattered and not propagated, is what the
+  // iteration did not follow further.
   sol.energy.unconverged = orders.leaving();
   rep.residual = orders.residual();
   orders.finish();
   rep.ranks = part.parts();
-  rep.exchanged_bytes_form_factors = ff.exchanged_bytes();
   rep.exchanged_bytes_iteration = orders.received_bytes();
-  radiosity_detail::end_solution(scene, optics, sol);
+  if (!m_options.keep_form_factors) release_form_factors();
+  radiosity_detail::end_solution(scene, optics, sun, sol);
   rep.seconds_iteration = seconds_since(t0);
   return sol;
+}
+
+void RadiositySolver::release_form_factors() {
+  m_ff.reset();
+  m_ff_parts = 0;
+}
+
+void RadiositySolver::add_direct_terms(const RadiativeScene& scene, RadiativeSolution& solution) {
+  radiosity_detail::add_direct_terms(scene, PatchOptics(scene), m_cache->direct_sun(scene, m_options), solution);
 }
 
 }  // namespace sylva

@@ -33,6 +33,10 @@ struct RadiosityOptions {
   std::uint64_t sun_seed = 0;      // the shadow rays' streams; 0 takes the form factors' seed
   double tolerance = 1e-6;         // relative change of total exitance that ends the iteration
   int max_iterations = 10000;
+  // Whether the hit lists are kept for the next solve of the same geometry (a sweep over optics or sources
+  // pays for them once), or released as soon as the iteration is done (a run that solves once, so that
+  // replicates do not hold theirs side by side).
+  bool keep_form_factors = true;
 
   // Throws InputError naming the value when one is out of range.
   void validate() const;
@@ -48,8 +52,14 @@ class RadiositySolver final : public Solver {
   // Throws InputError if the scene has no patches or no bands.
   RadiativeSolution solve(const RadiativeScene& scene, std::span<const ViewDirection> views = {}) override;
 
-  // The form factors of the last solve (null before it).
+  // The form factors of the last solve (null before it, and after it without keep_form_factors).
   const FormFactors* form_factors() const { return m_ff.get(); }
+  // Drops the form factors; the next solve builds them again.
+  void release_form_factors();
+  // Fills `solution.direct_irradiance` and `solution.first_exitance` for the scene's sun from the sunlit
+  // fractions this solver keeps (computed again only for another geometry or sun): the same doubles its
+  // solve gave, for a caller that dropped them to hold less (ReplicatedRadiositySolver).
+  void add_direct_terms(const RadiativeScene& scene, RadiativeSolution& solution);
   const RadiosityOptions& options() const { return m_options; }
 
  private:

@@ -123,13 +123,20 @@ TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
   EXPECT_GE(est.form_factor_bytes, (2u * 40 + 16) * 65025 * 104 / 10);
   EXPECT_LE(est.form_factor_bytes, (2u * 40 + 16) * 65025 * 104 / 10 + (1u << 20));
   // Two replicates (the default) cast about the same rays in all, 32,513 per side each (a 181 x 180 grid),
-  // and hold about the same coded lists; the second builds its lists beside the first's, from its own targets
-  // and sources (half of one replicate's): (2 x 2.4 + 8) / 2 of 10.4 bytes a ray, 0.615 of one replicate's peak.
+  // and hold about the same coded lists; the first's are released when its iteration ends (a run solves
+  // once), so the second builds its own alone, from its own targets and sources: (2.4 + 8) / 2 of 10.4 bytes
+  // a ray, half of one replicate's peak.
   const Experiment two = parse_experiment(replace_once(base, "rays_per_side: 16", "rays_per_side: 65025, element_size: off"), "x.yaml");
   EXPECT_EQ(two.replicates, 2);
   const RunEstimate est2 = estimate_run(two);
   EXPECT_EQ(est2.form_factor_rays, 2u * (2 * 40 + 16) * 181 * 180);
-  EXPECT_NEAR(double(est2.form_factor_bytes), 0.615 * double(est.form_factor_bytes), 0.01 * double(est.form_factor_bytes));
+  EXPECT_NEAR(double(est2.form_factor_bytes), 0.5 * double(est.form_factor_bytes), 0.01 * double(est.form_factor_bytes));
+  // A sweep keeps every replicate's lists for its next combination: the second builds beside the first's,
+  // (2 x 2.4 + 8) / 2 of 10.4 bytes a ray.
+  Experiment kept = two;
+  kept.radiosity.keep_form_factors = true;
+  EXPECT_NEAR(double(estimate_run(kept).form_factor_bytes), 0.615 * double(est.form_factor_bytes),
+              0.01 * double(est.form_factor_bytes));
   set_memory_cap(16u << 20);
   try {
     run_experiment(two, {temp_dir("capped2") / "out", false});

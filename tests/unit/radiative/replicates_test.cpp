@@ -67,6 +67,30 @@ TEST(Replicates, TheMeanSolutionAveragesEveryFieldAndSumsTheWork) {
   EXPECT_NE(error_of([] { SolutionAverage().take_mean(); }).find("no replicates to average"), std::string::npos);
 }
 
+TEST(Replicates, DirectTermsAddedLaterMakeTheSameMean) {
+  // Solutions added without their direct sun's terms, which come after, one per solution in order.
+  SolutionAverage mean;
+  for (double b : {0.2, 0.4}) {
+    RadiativeSolution s = solution(b, 0.5, 0.3, 100);
+    s.direct_irradiance.clear();
+    s.first_exitance.clear();
+    mean.add(std::move(s));
+  }
+  for (double b : {0.1, 0.5}) mean.add_direct_terms(solution(b, 0.5, 0.3, 100));
+  EXPECT_NE(error_of([&] { mean.add_direct_terms(solution(0.1, 0.5, 0.3, 100)); }).find("direct terms of 3 solutions for 2 added"),
+            std::string::npos);
+  const RadiativeSolution m = mean.take_mean();
+  for (double x : m.exitance) EXPECT_NEAR(x, 0.3, 1e-15);
+  for (const std::vector<double>* v : {&m.direct_irradiance, &m.first_exitance})
+    for (double x : *v) EXPECT_NEAR(x, 0.3, 1e-15);
+  // Terms for only some of the solutions are an error, not a mean of fewer.
+  SolutionAverage partial;
+  partial.add(solution(0.2, 0.5, 0.3, 100));
+  partial.add(solution(0.4, 0.5, 0.3, 100));
+  partial.add_direct_terms(solution(0.1, 0.5, 0.3, 100));
+  EXPECT_NE(error_of([&] { partial.take_mean(); }).find("direct terms of 1 solutions of 2"), std::string::npos);
+}
+
 TEST(Replicates, TheSolutionsNoiseIsPooledOverViewsAndAddedToTheSensors) {
   // Two views, two replicates each. Their multiple scattering differs by 0.02 and 0.04 along the same rays:
   // variances of the mean 0.01^2 and 0.02^2; pooled over sum M^2 = 0.1^2 + 0.2^2, phi = 0.01.

@@ -108,7 +108,9 @@ TEST(DenseRadiosity, GaussSeidelConvergesToTheSameSolutionInFewerSweeps) {
 
 TEST(DenseRadiosity, MatrixHoldsTheHitListViewFactorsAndConservesRays) {
   Fixture f;
-  RadiositySolver lists(f.x.radiosity);
+  RadiosityOptions kept = f.x.radiosity;
+  kept.keep_form_factors = true;  // an experiment's run releases them after its one solve
+  RadiositySolver lists(kept);
   DenseRadiositySolver dense(f.x.radiosity);
   lists.solve(f.x.world);
   dense.solve(f.x.world);

@@ -17,8 +17,9 @@ namespace {
 // triangle on the 27 m stand, about 64 a disc of the HET04-sized clouds; an instance's node and transform.
 constexpr std::uint64_t bvh_bytes_per_triangle = 96, bvh_bytes_per_disc = 64, bvh_bytes_per_instance = 512;
 // Bytes a ray takes in the delta-coded hit lists, in hundredths, counting every ray cast: 2.37 measured on the
-// 27 m stand (docs/performance.md, "Delta-coded hit lists"), rounded up; fewer where many rays reach the sky.
-constexpr std::uint64_t coded_bytes_per_ray = 240;
+// 27 m stand and 2.81 on the hectare (docs/performance.md, "Delta-coded hit lists" and "A hectare of forest":
+// more of its steps are escaped), rounded up; fewer where many rays reach the sky.
+constexpr std::uint64_t coded_bytes_per_ray = 285;
 
 // Embree's bytes for the scene: an instanced leaf cloud stores its leaves once, and one instance per crown;
 // a repeated group of patches its prototype's triangles once (the scene stores no others), one instance a copy.

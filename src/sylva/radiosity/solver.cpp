@@ -18,8 +18,9 @@ using radiosity_detail::Clock;
 using radiosity_detail::seconds_since;
 
 // The order-by-order sum over the hit lists, in slot space (FormFactors: slot 2 * position + side bit, the
-// patches in the partition's spatial order). Per side and band: dh the irradiance an order brings, db the
-// exitance it makes, flux what each of the side's rays carries. A rank works on its own patches, whose
+// patches in the partition's spatial order). Per side and band: db the exitance an order makes, flux what each
+// of the side's rays carries; the irradiance an order brings is scattered as it is gathered, a patch at a
+// time, so four arrays are held (with the solution's irradiance and exitance). A rank works on its own patches, whose
 // slots are consecutive: every loop streams through its arrays, and a receiver's sources, nearby in space,
 // are nearby in the flux array. Every sum over the sides is taken per chunk of the spatial order and the
 // chunks added in order (Ranks::ordered_sum), so the result does not depend on the threads or the ranks.

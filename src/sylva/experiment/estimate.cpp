@@ -74,14 +74,14 @@ struct RadiosityPeak {
 //   B1 for the BRF; the lists are released unless the run keeps them (a sweep).
 // Between replicates the sum's irradiance and exitance and each earlier replicate's exitance are held, and
 // every replicate's solver keeps its sunlit fractions (a float and two doubles a patch).
-RadiosityPeak radiosity_peak(const Experiment& x) {
+// k: rays per emitting side in one replicate; emitting: the sides that cast them.
+RadiosityPeak radiosity_peak(const Experiment& x, std::uint64_t k, std::uint64_t emitting) {
   const Scene& s = x.world.geometry();
   const std::uint64_t patches = s.patch_count(), sides = 2 * patches, bands = x.bands.size();
   const std::uint64_t array = sides * bands * sizeof(double);
-  const auto [nx, ny] = stratified_grid(x.radiosity_replicate(0).form_factors.rays_per_side);
-  const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
+  const std::uint64_t replicates = std::uint64_t(x.replicates);
   const std::uint64_t r_n = std::uint64_t(ranks().size());
-  const std::uint64_t rays = (emitting_sides(x.world) * k + r_n - 1) / r_n, target = sizeof(std::uint32_t);
+  const std::uint64_t rays = (emitting * k + r_n - 1) / r_n, target = sizeof(std::uint32_t);
   const std::uint64_t batch = std::min(rays, std::max(rays / 16, std::uint64_t(1) << 24));
   const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * target + batch * target;
   const std::uint64_t lists = rays * coded_bytes_per_ray / 100 + sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t));
@@ -113,13 +113,14 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
                   s.outlines().size() * sizeof(std::uint32_t) + s.copies().size() * sizeof(Scene::Copy) + ray_caster_bytes(s);
   if (x.solver != SolverKind::photon) {
-    const RadiosityPeak peak = radiosity_peak(x);
-    e.form_factor_bytes = peak.form_factors;
-    e.solution_bytes = peak.solution;
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
     const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
-    e.form_factor_rays = emitting_sides(x.world) * k * replicates;
+    const std::uint64_t emitting = emitting_sides(x.world);
+    const RadiosityPeak peak = radiosity_peak(x, k, emitting);
+    e.form_factor_bytes = peak.form_factors;
+    e.solution_bytes = peak.solution;
+    e.form_factor_rays = emitting * k * replicates;
     e.sun_rays = patches * std::uint64_t(one.sun_samples) * replicates;
     e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray
   }

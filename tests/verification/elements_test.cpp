@@ -107,18 +107,34 @@ TEST(Elements, RadiosityOnATwoTriangleSoilAgreesWithPhotons) {
   po.photons_per_batch = 1 << 16;
   const RadiativeSolution photons = trace_photons(x.world, x.views, po);
   expect_agree(radiosity.brf, photons.brf_estimates, "radiosity vs photons");
-  // The replicates' spread is in the error bars: in the NIR, where the solution's own noise is about as
-  // large as the sensor's (bench/radiosity/noise_bench), they are wider than those of one solution with the
-  // whole budget, which are the sensor's alone.
-  double two = 0, one = 0;
+  // The replicates' spread is in the error bars. Each view's NIR variance is the sensor's plus phi times its
+  // multiple scattering squared, phi the replicates' relative variance pooled over the views (two replicates:
+  // the standard error of their mean is half their difference). Taken out again, what is left is the sensor's
+  // noise, which matches that of one solution with the whole budget (the same sensor rays) to the precision of
+  // 32 batches over 9 views. Whether the spread is larger or smaller than the sensor's noise is itself a draw
+  // (one degree of freedom, nearly the same in every view), so it is not asserted.
   const Experiment single = f.load("  mesh: {file: soil.obj}", "replicates: 1");
   const SolverRun alone = solve_and_sense(*make_solvers(single).front(), single, single.world);
+  double variance = 0, multiple2 = 0;
+  for (const BrfView& v : radiosity.brf) {
+    const BrfBand& x = v.bands[1];
+    ASSERT_EQ(x.replicate_multiple.size(), 2u);
+    variance += std::pow((x.replicate_multiple[0] - x.replicate_multiple[1]) / 2, 2);
+    multiple2 += x.multiple_and_sky * x.multiple_and_sky;
+  }
+  const double phi = variance / multiple2;
+  EXPECT_GT(phi, 0.0);
+  double two = 0, sensor = 0, one = 0;
   for (std::size_t v = 0; v < alone.brf.size(); ++v) {
-    two += radiosity.brf[v].bands[1].standard_error;
+    const BrfBand& x = radiosity.brf[v].bands[1];
+    two += x.standard_error;
+    sensor += std::sqrt(x.standard_error * x.standard_error - phi * x.multiple_and_sky * x.multiple_and_sky);
     one += alone.brf[v].bands[1].standard_error;
   }
-  std::printf("NIR stderr summed over views: %.5f with two replicates, %.5f with one\n", two, one);
-  EXPECT_GT(two, 1.1 * one);
+  std::printf("NIR stderr summed over views: %.5f with two replicates (%.5f without their spread, phi %.3g), %.5f with one\n",
+              two, sensor, phi, one);
+  EXPECT_GT(two, sensor);
+  EXPECT_NEAR(sensor / one, 1.0, 0.2);
 }
 
 TEST(Elements, ACoarseGroundGivesTheBrfOfAFineOne) {

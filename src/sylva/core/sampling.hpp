@@ -72,14 +72,20 @@ inline void stratified_2d(Rng& rng, int nx, int ny, std::span<Point2> out) {
     for (int i = 0; i < nx; ++i) out[k++] = {(i + rng.uniform()) * dx, (j + rng.uniform()) * dy};
 }
 
-// The grid for about n stratified samples: nx * ny >= n, as square as possible.
+// The grid for n stratified samples: exactly n cells (nx <= ny <= 2 nx, nx the largest such divisor of n)
+// when n has such a factor pair, as 32 = 4 x 8 does; otherwise the smallest nearly square grid with
+// nx * ny >= n (10 gives 4 x 3). The cells have equal areas either way, and so do their images under the
+// area-preserving maps above.
 inline std::pair<int, int> stratified_grid(int n) {
-  const int nx = std::max(1, int(std::ceil(std::sqrt(double(n)))));
-  const int ny = std::max(1, (n + nx - 1) / nx);
-  return {nx, ny};
+  if (n <= 1) return {1, 1};
+  const int root = int(std::floor(std::sqrt(double(n)) + 1e-9));
+  for (int nx = root; nx >= 1 && 2 * nx * nx >= n; --nx)
+    if (n % nx == 0) return {nx, n / nx};
+  const int nx = int(std::ceil(std::sqrt(double(n)) - 1e-9));
+  return {nx, (n + nx - 1) / nx};
 }
 
-// The number of samples a request for n gives: n rounded up to the full grid of stratified_grid(n).
+// The number of samples a request for n gives: n, or n rounded up to the full grid of stratified_grid(n).
 inline int stratified_count(int n) {
   const auto [nx, ny] = stratified_grid(n);
   return nx * ny;

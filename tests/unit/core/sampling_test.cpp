@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <sylva/core/angles.hpp>
@@ -99,6 +101,19 @@ TEST(Sampling, TriangleIsUniform) {
   }
   EXPECT_NEAR(s0 / n, 1.0 / 3, 4 * std::sqrt(1.0 / 18 / n));
   EXPECT_NEAR(s1 / n, 1.0 / 3, 4 * std::sqrt(1.0 / 18 / n));
+}
+
+TEST(Sampling, StratifiedGridIsExactWhenNHasANearlySquareFactorPair) {
+  // A request is met exactly when n = nx * ny with nx <= ny <= 2 nx: two replicates of 32 rays cast 32 each.
+  for (auto [n, nx, ny] : {std::tuple{32, 4, 8}, {64, 8, 8}, {2048, 32, 64}, {18, 3, 6}, {2, 1, 2}, {1, 1, 1}}) {
+    EXPECT_EQ(stratified_grid(n), std::pair(nx, ny)) << n;
+    EXPECT_EQ(stratified_count(n), n) << n;
+  }
+  // Otherwise the smallest nearly square grid that holds n: a prime, or 10 = 2 x 5.
+  for (auto [n, nx, ny] : {std::tuple{10, 4, 3}, {7, 3, 3}, {3, 2, 2}, {37, 7, 6}}) {
+    EXPECT_EQ(stratified_grid(n), std::pair(nx, ny)) << n;
+    EXPECT_GE(stratified_count(n), n) << n;
+  }
 }
 
 TEST(Sampling, StratifiedHasOnePointPerCell) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -129,6 +130,53 @@ TEST(Radiosity, NearConservativeNirLeavesConverge) {
   EXPECT_LT(r.radiosity->residual[0], 1e-6);
   EXPECT_LT(r.radiosity->iterations, 300);
   EXPECT_NEAR(r.energy.closure(0), 0.0, 1e-12 * r.energy.incident[0]);
+}
+
+TEST(Radiosity, EachBandStopsOnItsOwnAndIsWhatItsSolveAloneGives) {
+  // Red converges in a few orders, the NIR in many; the orders after red's stop carry the NIR only. Each band
+  // of the two-band solve is, to the bit, the solve of that band alone: the same orders, exitance,
+  // irradiance, budget and residual (the rays do not depend on the bands).
+  const auto table = [](std::vector<std::size_t> bands) {
+    const double red_nir[4][2] = {{0.1880, 0.5624}, {0.0702, 0.5143}, {0.033, 0.4324}, {671, 867}};
+    std::vector<Band> b;
+    std::vector<double> soil, rho, tau;
+    for (std::size_t k : bands) {
+      b.push_back({k ? "nir" : "red", red_nir[3][k], {}});
+      soil.push_back(red_nir[0][k]);
+      rho.push_back(red_nir[1][k]);
+      tau.push_back(red_nir[2][k]);
+    }
+    OpticalTable t{BandSet(b)};
+    t.add(ComponentOptics::ground("soil", BandValues(soil)));
+    t.add(ComponentOptics::two_sided("leaf", BandValues(rho), BandValues(tau)));
+    return t;
+  };
+  const auto run = [&](std::vector<std::size_t> bands) {
+    return solve(RadiativeScene(canopy(3.0, 1.5), table(bands), light(30, 0.2)), 16);
+  };
+  const RadiativeSolution both = run({0, 1});
+  const RadiativeSolution alone[2] = {run({0}), run({1})};
+  ASSERT_TRUE(both.radiosity->converged);
+  std::printf("orders: red %d, NIR %d, both %d\n", alone[0].radiosity->iterations, alone[1].radiosity->iterations,
+              both.radiosity->iterations);
+  EXPECT_LT(alone[0].radiosity->iterations, alone[1].radiosity->iterations / 2);
+  EXPECT_EQ(both.radiosity->iterations, alone[1].radiosity->iterations);
+  const auto band = [](const std::vector<double>& v, std::size_t nb, std::size_t k) {
+    std::vector<double> out;
+    for (std::size_t i = k; i < v.size(); i += nb) out.push_back(v[i]);
+    return out;
+  };
+  for (std::size_t k = 0; k < 2; ++k) {
+    const RadiativeSolution& a = alone[k];
+    EXPECT_EQ(band(both.exitance, 2, k), a.exitance) << k;
+    EXPECT_EQ(band(both.irradiance, 2, k), a.irradiance) << k;
+    EXPECT_EQ(both.radiosity->residual[k], a.radiosity->residual[0]) << k;
+    EXPECT_LT(a.radiosity->residual[0], 1e-6) << k;
+    for (auto field : {&EnergyBudget::reflected, &EnergyBudget::lost, &EnergyBudget::unconverged, &EnergyBudget::incident})
+      EXPECT_EQ((both.energy.*field)[k], (a.energy.*field)[0]) << k;
+    EXPECT_NEAR(both.energy.closure(k), 0.0, 1e-12 * both.energy.incident[k]) << k;
+    EXPECT_GT(both.energy.unconverged[k], 0.0) << k;
+  }
 }
 
 TEST(Radiosity, DoublingRaysChangesResultsOnlyWithinTheirNoise) {

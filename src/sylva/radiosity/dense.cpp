@@ -164,14 +164,18 @@ class DenseIterationState {
                       std::vector<double> h0)
       : m_g(g), m_sides(sides), m_n(sides / 2), m_nb(optics.bands), m_optics(optics), m_area(area), m_h0(std::move(h0)),
         m_b(sides * m_nb, 0.0), m_b_prev(sides * m_nb, 0.0), m_bt(m_nb * sides, 0.0), m_h(m_h0), m_change(m_nb),
-        m_total(m_nb) {}
+        m_total(m_nb), m_stopped(m_nb, 0) {}
 
-  // One Jacobi step over all sides: h = h0 + G b (b as in bt), then b = S h; b_prev keeps the old b.
+  // One Jacobi step over all sides: h = h0 + G b (b as in bt), then b = S h; b_prev keeps the old b. A band
+  // that stopped keeps its h, b and b_prev, as the hit-list iteration stops it.
   void jacobi_step() {
     parallel_for_chunks(m_n, 32, [&](std::size_t begin, std::size_t end, std::size_t) {
       for (std::size_t i = begin; i < end; ++i) gather_patch(i);
     });
     m_b_prev.swap(m_b);
+    for (std::size_t k = 0; k < m_nb; ++k)
+      if (m_stopped[k])
+        for (std::size_t s = 0; s < m_sides; ++s) std::swap(m_b[s * m_nb + k], m_b_prev[s * m_nb + k]);
     for (std::size_t i = 0; i < m_n; ++i) m_optics.scatter(i, m_h.data(), m_b.data());
     for (std::size_t s = 0; s < m_sides; ++s)
       for (std::size_t k = 0; k < m_nb; ++k) m_bt[k * m_sides + s] = m_b[s * m_nb + k];
@@ -189,20 +193,25 @@ class DenseIterationState {
     }
   }
 
-  // The area-weighted change of exitance over the last step and the total, per band; true when the change
-  // relative to the total is below the tolerance in every band.
-  bool converged(double tolerance, std::vector<double>& residual) {
-    std::fill(m_change.begin(), m_change.end(), 0.0);
-    std::fill(m_total.begin(), m_total.end(), 0.0);
+  // The area-weighted change of exitance over the last step and the total, per band still iterating; true
+  // when the change relative to the total is below the tolerance in every band. With `stop`, a band below
+  // it is not iterated further (Jacobi: the hit-list iteration's rule); Gauss-Seidel sweeps every band to the
+  // end, since its h holds exactly only after the final Jacobi step.
+  bool converged(double tolerance, std::vector<double>& residual, bool stop) {
+    std::vector<double> change(m_nb, 0.0), total(m_nb, 0.0);
     for (std::size_t s = 0; s < m_sides; ++s)
       for (std::size_t k = 0; k < m_nb; ++k) {
-        m_change[k] += m_area[s / 2] * (m_b[s * m_nb + k] - m_b_prev[s * m_nb + k]);
-        m_total[k] += m_area[s / 2] * m_b[s * m_nb + k];
+        change[k] += m_area[s / 2] * (m_b[s * m_nb + k] - m_b_prev[s * m_nb + k]);
+        total[k] += m_area[s / 2] * m_b[s * m_nb + k];
       }
     bool done = true;
     for (std::size_t k = 0; k < m_nb; ++k) {
+      if (m_stopped[k]) continue;
+      m_change[k] = change[k];
+      m_total[k] = total[k];
       residual[k] = m_total[k] > 0 ? m_change[k] / m_total[k] : 0.0;
-      done = done && residual[k] < tolerance;
+      if (residual[k] >= tolerance) done = false;
+      else if (stop) m_stopped[k] = 1;
     }
     return done;
   }
@@ -227,6 +236,7 @@ class DenseIterationState {
   void gather_patch(std::size_t i) {
     const float* front = m_g + (2 * i) * m_sides;
     for (std::size_t k = 0; k < m_nb; ++k) {
+      if (m_stopped[k]) continue;
       double sf = 0, sb = 0;
       dot2(front, front + m_sides, &m_bt[k * m_sides], m_sides, sf, sb);
       m_h[(2 * i) * m_nb + k] = m_h0[(2 * i) * m_nb + k] + sf;
@@ -239,6 +249,7 @@ class DenseIterationState {
   const PatchOptics& m_optics;
   const std::vector<double>& m_area;
   std::vector<double> m_h0, m_b, m_b_prev, m_bt, m_h, m_change, m_total;
+  std::vector<std::uint8_t> m_stopped;  // per band: below the tolerance, no longer iterated (Jacobi)
 };
 
 }  // namespace
@@ -274,7 +285,7 @@ RadiativeSolution DenseRadiositySolver::solve(const RadiativeScene& scene, std::
   for (int it = 1; it <= m_options.max_iterations; ++it) {
     if (m_iteration == DenseIteration::jacobi) state.jacobi_step();
     else state.gauss_seidel_step();
-    const bool done = state.converged(m_options.tolerance, rep.residual);
+    const bool done = state.converged(m_options.tolerance, rep.residual, m_iteration == DenseIteration::jacobi);
     rep.iterations = it;
     progress.add(1);
     if (done) {
@@ -287,7 +298,7 @@ RadiativeSolution DenseRadiositySolver::solve(const RadiativeScene& scene, std::
   if (m_iteration == DenseIteration::gauss_seidel) {
     state.jacobi_step();
     std::vector<double> last(nb);
-    state.converged(m_options.tolerance, last);
+    state.converged(m_options.tolerance, last, false);
     ++rep.iterations;
   }
   progress.finish();

@@ -40,6 +40,7 @@ class HitListIteration {
     m_db.assign(2 * m_n * m_nb, 0.0);
     m_exitance.assign(2 * m_n * m_nb, 0.0);
     m_flux.assign(2 * part.patch_count() * m_nb, 0.0);
+    for (std::uint32_t k = 0; k < m_nb; ++k) m_active.push_back(k);
     // Rays returned to the side they left (porous crown facets) are emitted again unchanged, a share f_s
     // of every emission, so the side's exitance is what it scatters over (1 - f_s): the geometric series of
     // the returns summed at once. Only the rays that leave carry flux out.
@@ -57,8 +58,10 @@ class HitListIteration {
     for_own_patches(nullptr, 0, [&](std::size_t j, double*) { scatter(j, &m_irradiance[2 * j * m_nb]); });
   }
 
-  // Adds the order's exitance to the solution; true when its relative size is below the tolerance in every
-  // band (the residuals are the solution's).
+  // Adds the order's exitance to the solution. A band whose order is, relative to its total exitance, below
+  // the tolerance is done: what its order would send out is its unconverged flux, and the next orders carry
+  // only the bands still active (a band that stopped has no irradiance and no exitance from then on). True
+  // when every band is done. The residuals are the solution's.
   bool add_order(double tolerance) {
     const auto sums = sum_own_patches(2 * m_nb, [&](std::size_t j, double* out) {
       for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
@@ -68,48 +71,59 @@ class HitListIteration {
           out[m_nb + k] += m_area[j] * m_exitance[l * m_nb + k];
         }
     });
-    bool done = true;
-    for (std::size_t k = 0; k < m_nb; ++k) {
+    std::vector<std::uint32_t> active;
+    std::vector<double> leaves;
+    for (const std::uint32_t k : m_active) {
       m_residual[k] = sums[m_nb + k] > 0 ? sums[k] / sums[m_nb + k] : 0.0;
-      done = done && m_residual[k] < tolerance;
+      if (m_residual[k] >= tolerance) {
+        active.push_back(k);
+        continue;
+      }
+      if (leaves.empty()) leaves = leaving();
+      m_unconverged[k] = leaves[k];
     }
-    return done;
+    m_active = std::move(active);
+    return m_active.empty();
   }
 
   // Sends the order's exitance along the rays: to the sky and the bottom (the budget), and to every side
   // they reached, which scatters it: the next order's irradiance and exitance.
+  // Only the active bands travel: the flux holds them side by side (na a slot), so that the gather reads no
+  // more than it adds.
   void propagate() {
+    const std::size_t na = m_active.size();
     // Each ray of side s carries db_s A_s / K_s.
-    const auto escaped = sum_own_patches(2 * m_nb, [&](std::size_t j, double* out) {
+    const auto escaped = sum_own_patches(2 * na, [&](std::size_t j, double* out) {
       for (std::size_t l = 2 * j; l < 2 * j + 2; ++l) {
         const std::size_t slot = 2 * m_first + l;
         const std::uint32_t k_rays = m_ff.rays_at(slot);
         const double w = k_rays ? m_area[j] / k_rays : 0.0;
         const double sky = m_ff.sky_at(slot), lost = m_ff.lost_at(slot);
-        for (std::size_t k = 0; k < m_nb; ++k) {
-          const double f = w * m_db[l * m_nb + k];
-          m_flux[slot * m_nb + k] = f;
-          out[k] += sky * f;
-          out[m_nb + k] += lost * f;
+        for (std::size_t a = 0; a < na; ++a) {
+          const double f = w * m_db[l * m_nb + m_active[a]];
+          m_flux[slot * na + a] = f;
+          out[a] += sky * f;
+          out[na + a] += lost * f;
         }
       }
     });
-    for (std::size_t k = 0; k < m_nb; ++k) {
-      m_sol.energy.reflected[k] += escaped[k];
-      m_sol.energy.lost[k] += escaped[m_nb + k];
+    for (std::size_t a = 0; a < na; ++a) {
+      m_sol.energy.reflected[m_active[a]] += escaped[a];
+      m_sol.energy.lost[m_active[a]] += escaped[na + a];
     }
-    share(m_flux);
+    share(std::span<double>(m_flux.data(), 2 * m_part.patch_count() * na), na);
     gather();
   }
 
-  // The flux the current order's exitance sends out of its sides (the returns stay), W per band.
-  std::vector<double> leaving() {
-    return sum_own_patches(m_nb, [&](std::size_t j, double* out) {
-      for (std::size_t l = 2 * j; l < 2 * j + 2; ++l) {
-        const double a = m_area[j] / (m_re.empty() ? 1.0 : m_re[l]);
-        for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[l * m_nb + k];
-      }
-    });
+  // The flux the iteration did not follow, W per band: for a band that stopped, what its last order would
+  // have sent out; for one still active (the iteration ran out of orders), what the current order sends.
+  std::vector<double> unconverged() {
+    std::vector<double> u = m_unconverged;
+    if (!m_active.empty()) {
+      const std::vector<double> leaves = leaving();
+      for (const std::uint32_t k : m_active) u[k] = leaves[k];
+    }
+    return u;
   }
 
   // The solution's exitance and irradiance, per side (2 * patch + side bit), of every rank's patches. The
@@ -125,13 +139,23 @@ class HitListIteration {
   std::uint64_t received_bytes() const { return m_received; }
 
  private:
+  // The flux the current order's exitance sends out of its sides (the returns stay), W per band.
+  std::vector<double> leaving() {
+    return sum_own_patches(m_nb, [&](std::size_t j, double* out) {
+      for (std::size_t l = 2 * j; l < 2 * j + 2; ++l) {
+        const double a = m_area[j] / (m_re.empty() ? 1.0 : m_re[l]);
+        for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[l * m_nb + k];
+      }
+    });
+  }
+
   std::uint32_t side_of(std::size_t local_slot) const { return m_ff.side_at(std::uint32_t(2 * m_first + local_slot)); }
 
-  // Every slot of all patches (2 * patches * bands values), this rank's filled, on every rank.
-  void share(std::vector<double>& all) {
+  // Every slot of all patches (2 * patches * width values), this rank's filled, on every rank.
+  void share(std::span<double> all, std::size_t width) {
     if (!m_part.distributed()) return;
-    ranks().share_blocks(std::span<double>(all), m_part.blocks(), 2 * m_nb);
-    m_received += (m_part.patch_count() - m_n) * 2 * m_nb * sizeof(double);
+    ranks().share_blocks(all, m_part.blocks(), 2 * width);
+    m_received += (m_part.patch_count() - m_n) * 2 * width * sizeof(double);
   }
 
   // This rank's per-slot values as the solution's per-side array of all patches.
@@ -140,7 +164,7 @@ class HitListIteration {
       std::vector<double> all(2 * m_part.patch_count() * m_nb, 0.0);
       std::copy(own.begin(), own.end(), all.begin() + std::ptrdiff_t(2 * m_first * m_nb));
       own = std::move(all);
-      share(own);
+      share(own, m_nb);
     }
     std::vector<double> sides(own.size());
     parallel_for_chunks(own.size() / m_nb, 4096, [&](std::size_t b, std::size_t e, std::size_t) {
@@ -183,26 +207,27 @@ class HitListIteration {
 
   // Every receiving side of this rank sums the flux of the rays that reached it (the order's irradiance,
   // added to the solution's), and its patch scatters it at once: the order's irradiance is never stored
-  // whole, and the exitance it makes replaces the last order's, which the flux already carries.
+  // whole, and the exitance it makes replaces the last order's, which the flux already carries. The bands
+  // that stopped receive nothing, so their exitance from this order is zero.
   void gather() {
-    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk();
+    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = m_active.size();
     parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      std::vector<double> dh(2 * m_nb);
+      std::vector<double> dh(2 * m_nb, 0.0), acc(na);
       const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
       const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
       for (std::size_t j = lo; j < hi; ++j) {
         const double inv_a = 1.0 / m_area[j];
         for (std::size_t side = 0; side < 2; ++side) {
-          double* acc = &dh[side * m_nb];
-          std::fill(acc, acc + m_nb, 0.0);
+          std::fill(acc.begin(), acc.end(), 0.0);
           const std::size_t l = 2 * j + side;
           m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
-            const double* f = &m_flux[std::size_t(src) * m_nb];
-            for (std::size_t k = 0; k < m_nb; ++k) acc[k] += f[k];
+            const double* f = &m_flux[std::size_t(src) * na];
+            for (std::size_t a = 0; a < na; ++a) acc[a] += f[a];
           });
-          for (std::size_t k = 0; k < m_nb; ++k) {
-            acc[k] *= inv_a;
-            m_irradiance[l * m_nb + k] += acc[k];
+          for (std::size_t a = 0; a < na; ++a) {
+            const std::size_t k = m_active[a];
+            dh[side * m_nb + k] = acc[a] * inv_a;
+            m_irradiance[l * m_nb + k] += dh[side * m_nb + k];
           }
         }
         scatter(j, dh.data());
@@ -219,7 +244,9 @@ class HitListIteration {
   std::vector<double> m_re;        // per own slot, 1 / (1 - returned fraction), or empty
   // Per own slot and band: the solution's irradiance and exitance, and the current order's exitance.
   std::vector<double> m_irradiance, m_db, m_exitance;
-  std::vector<double> m_flux;                                 // per slot of all patches and band
+  std::vector<double> m_flux;            // per slot of all patches and active band
+  std::vector<std::uint32_t> m_active;   // the bands still iterating, ascending
+  std::vector<double> m_unconverged = std::vector<double>(m_nb, 0.0);  // of the bands that stopped
   std::vector<double> m_residual = std::vector<double>(m_nb, 1.0);
   std::uint64_t m_received = 0;
 };
@@ -288,9 +315,9 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
     orders.propagate();
   }
   progress.finish();
-  // The last order received and scattered (not converged), or scattered and not propagated, is what the
-  // iteration did not follow further.
-  sol.energy.unconverged = orders.leaving();
+  // Each band's last order, scattered and not propagated (or, without convergence, the current one), is
+  // what the iteration did not follow further.
+  sol.energy.unconverged = orders.unconverged();
   rep.residual = orders.residual();
   orders.finish();
   rep.ranks = part.parts();

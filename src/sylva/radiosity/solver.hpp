@@ -7,8 +7,9 @@
 // paper's eq. 2 chooses rho or tau by the relative orientation of the sides). The irradiance is
 //   H_j = E_dir,j + E_sky V_j + sum_i F(j <- i) B_i,
 // E_dir from the sun on the patch's sunlit part, V_j the side's sky view, F from Monte Carlo hit lists
-// (radiosity/form_factors.hpp). The series is summed order by order (Jacobi on the increments) for all
-// bands together until the relative change of the total exitance is below the tolerance in every band.
+// (radiosity/form_factors.hpp). The series is summed order by order (Jacobi on the increments), each band
+// until its relative change of the total exitance is below the tolerance; the orders after that carry only
+// the bands still active.
 // A ray that the caster returns to the side it left (HitKind::returned: a porous crown facet's emission)
 // is no interaction: that side emits the light again, a share f of every emission, so its exitance is
 // what it scatters divided by 1 - f (the returns' geometric series), and only rays that leave carry it.

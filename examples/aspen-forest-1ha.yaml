@@ -2,7 +2,7 @@
 # 100 m x 100 m tile, 20 grown and the others planted as copies of them turned about the vertical (every leaf of
 # every copy is still its own patch: 13.5 M leaves, 20.3 M patches, 21.6 M elements); soil of 0.5 m facets; sun at
 # zenith 45, azimuth 180; views in the principal plane from -65 to +65 degrees; optics of the study's Table 1.
-# About 61 minutes and 20 GB on a 2-core machine with 24 GB (docs/performance.md, "A hectare of forest");
+# About 52 minutes and 19 GB on a 2-core machine with 24 GB (docs/performance.md, "A hectare of forest");
 # bench/forest/hectare.sh runs it with the memory of every stage.
 seed: 1
 bands:

@@ -2,14 +2,14 @@
 # The hectare of aspen forest (examples/aspen-forest-1ha.yaml; docs/performance.md, "A hectare of forest"): the run
 # under bench/memory/rss_by_stage.py (resident memory stage by stage and the peak), then from run.json the stage
 # times, the estimate against the peak, and the largest BRF standard error of every band.
-# Usage: bench/forest/hectare.sh   About 61 minutes and 20 GB on a 2-core machine (24 GB); outputs go to $OUT
+# Usage: bench/forest/hectare.sh   About 52 minutes and 19 GB on a 2-core machine (24 GB); outputs go to $OUT
 # (/tmp/sylva-hectare).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 sylva="$here/build/apps/sylva/sylva"
 out="${OUT:-/tmp/sylva-hectare}"
 mkdir -p "$out"
-echo "hectare.sh: about 61 minutes and 20 GB of memory; outputs in $out" >&2
+echo "hectare.sh: about 52 minutes and 19 GB of memory; outputs in $out" >&2
 /usr/bin/python3 "$here/bench/memory/rss_by_stage.py" -- "$sylva" run "$here/examples/aspen-forest-1ha.yaml" -o "$out/run" --force \
   | tee "$out/stages.txt"
 /usr/bin/python3 - "$out/run/run.json" "$out/run/brf.csv" <<'PY'

@@ -28,7 +28,8 @@
 //     Greenberg 1985's choice; serial by nature, fewer sweeps), then one Jacobi step so that the reported H
 //     and B are consistent with each other.
 // Both stop with the hit-list solver's rule: the area-weighted change of total exitance over a sweep,
-// relative to the total, is below the tolerance in every band. The energy budget closes to float round-off
+// relative to the total, is below the tolerance in every band. Jacobi, like the hit-list solver, stops each
+// band as it gets there; Gauss-Seidel sweeps all bands until the last one does. The energy budget closes to float round-off
 // of G (about 1e-7 of the incident flux): absorbed + reflected + lost + unconverged = incident.
 //
 // Not modelled: rays that the caster returns to the side they left (porous crown facets, crowns/): solve()

@@ -32,7 +32,7 @@ struct RadiosityOptions {
   FormFactorOptions form_factors;  // rays per side and seed
   int sun_samples = 64;            // shadow rays per patch, stratified
   std::uint64_t sun_seed = 0;      // the shadow rays' streams; 0 takes the form factors' seed
-  double tolerance = 1e-6;         // relative change of total exitance that ends the iteration
+  double tolerance = 1e-6;         // relative change of total exitance that ends each band's iteration
   int max_iterations = 10000;
   // Whether the hit lists are kept for the next solve of the same geometry (a sweep over optics or sources
   // pays for them once), or released as soon as the iteration is done (a run that solves once, so that

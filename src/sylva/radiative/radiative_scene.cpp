@@ -14,12 +14,14 @@ struct RadiativeScene::Geometry {
     if (elements.patches == 0) elements = ElementMap::identity(scene.patch_count());
     SYLVA_CHECK(elements.elements() == scene.patch_count(), "an element map of {} elements for a scene of {} patches",
                 elements.elements(), scene.patch_count());
+    for (std::size_t i = 0; i < scene.patch_count() && !solids; ++i) solids = scene.patch(PatchId(i)).back_interior;
   }
 
   Scene scene;
   std::shared_ptr<const CrownSet> crowns;
   std::uint64_t seed = 1;
   ElementMap elements;
+  bool solids = false;  // some patch's back is the inside of a closed solid
   std::once_flag built;
   std::unique_ptr<RayCaster> caster;
 
@@ -53,6 +55,7 @@ const ElementMap& RadiativeScene::elements() const { return m_geometry->elements
 const CrownSet* RadiativeScene::crowns() const { return m_geometry->crowns.get(); }
 bool RadiativeScene::has_porous_crowns() const { return m_geometry->porous(); }
 std::uint64_t RadiativeScene::seed() const { return m_geometry->seed; }
+bool RadiativeScene::has_solids() const { return m_geometry->solids; }
 
 const RayCaster& RadiativeScene::caster() const {
   Geometry& g = *m_geometry;

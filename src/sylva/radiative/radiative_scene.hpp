@@ -62,6 +62,9 @@ class RadiativeScene {
   }
   // The optics of one patch, as every solver and the sensor read them.
   const ComponentOptics& optics_of(PatchId patch) const { return slot_optics(optics_slot(patch)); }
+  // Whether some patch's back is the inside of a closed solid (Patch::back_interior): when none is, a ray's
+  // hit needs no look at its patch to know it did not enter one.
+  bool has_solids() const;
   // The simplified crowns, or null.
   const CrownSet* crowns() const;
   // Whether light passes the crowns' facets with their gap probability (porous scheme crowns present).

@@ -78,7 +78,7 @@ class SideEmitter {
   SideEmitter(const RadiativeScene& world, std::pair<int, int> grid, int tries)
       : m_world(world), m_scene(world.geometry()), m_caster(world.caster()), m_nx(grid.first), m_ny(grid.second),
         m_k(std::min(65535, m_nx * m_ny)), m_tries(tries), m_pts(std::size_t(m_nx) * m_ny), m_dirs(m_pts.size()),
-        m_perm(m_pts.size()), m_points(m_pts.size()) {}
+        m_perm(m_pts.size()), m_points(m_pts.size()), m_solids(world.has_solids()) {}
 
   SideCounts emit(std::size_t side, std::uint64_t seed, std::uint32_t* out) {
     const auto patch = PatchId(side / 2);
@@ -124,7 +124,7 @@ class SideEmitter {
 
  private:
   bool enters_a_solid(const Emission& e) const {
-    return e.hit.hit() && e.hit.side == Side::back && m_world.optics_of(e.hit.patch).back_interior;
+    return m_solids && e.hit.hit() && e.hit.side == Side::back && m_world.optics_of(e.hit.patch).back_interior;
   }
 
   static std::uint32_t record(const Emission& e, SideCounts& n) {
@@ -141,6 +141,7 @@ class SideEmitter {
   std::vector<Point2> m_pts, m_dirs;
   std::vector<std::uint32_t> m_perm;
   std::vector<SurfacePoint> m_points;
+  bool m_solids;
 };
 
 // The hit lists' code (FormFactors::for_each_source reads it): a receiver's first source as its zig-zagged

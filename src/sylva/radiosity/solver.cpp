@@ -1,6 +1,7 @@
 #include <sylva/radiosity/solver.hpp>
 
 #include <algorithm>
+#include <array>
 
 #include <fmt/format.h>
 
@@ -210,20 +211,45 @@ class HitListIteration {
   // whole, and the exitance it makes replaces the last order's, which the flux already carries. The bands
   // that stopped receive nothing, so their exitance from this order is zero.
   void gather() {
-    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = m_active.size();
+    switch (m_active.size()) {
+      case 1: return gather<1>();
+      case 2: return gather<2>();
+      case 3: return gather<3>();
+      case 4: return gather<4>();
+      default: return gather<0>();
+    }
+  }
+
+  // NA: the active bands, or 0 for any number. With NA fixed the sums stay in registers (a sum held in
+  // memory would add a store-to-load wait to every entry of the lists); the order of the additions is the
+  // same either way.
+  template <std::size_t NA>
+  void gather() {
+    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = NA ? NA : m_active.size();
     parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      std::vector<double> dh(2 * m_nb, 0.0), acc(na);
+      std::vector<double> dh(2 * m_nb, 0.0), any_acc(NA ? 0 : na);
+      std::array<double, NA> fixed_acc{};
+      double* const acc = NA ? fixed_acc.data() : any_acc.data();
       const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
       const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
       for (std::size_t j = lo; j < hi; ++j) {
         const double inv_a = 1.0 / m_area[j];
         for (std::size_t side = 0; side < 2; ++side) {
-          std::fill(acc.begin(), acc.end(), 0.0);
           const std::size_t l = 2 * j + side;
-          m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
-            const double* f = &m_flux[std::size_t(src) * na];
-            for (std::size_t a = 0; a < na; ++a) acc[a] += f[a];
-          });
+          if constexpr (NA > 0) {
+            std::array<double, NA> sum{};
+            m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
+              const double* f = &m_flux[std::size_t(src) * NA];
+              for (std::size_t a = 0; a < NA; ++a) sum[a] += f[a];
+            });
+            fixed_acc = sum;
+          } else {
+            std::fill_n(acc, na, 0.0);
+            m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
+              const double* f = &m_flux[std::size_t(src) * na];
+              for (std::size_t a = 0; a < na; ++a) acc[a] += f[a];
+            });
+          }
           for (std::size_t a = 0; a < na; ++a) {
             const std::size_t k = m_active[a];
             dh[side * m_nb + k] = acc[a] * inv_a;

@@ -31,13 +31,25 @@ struct Instance {
   std::uint32_t first;
   std::int16_t dx, dy;
   bool copy;
+  std::uint32_t first_triangle = 0;  // a copy's: its group's first prototype triangle
+};
+
+// The excluded image of a patch in the terms the filter meets a hit in: a disc, or a range of triangles
+// (of a copy's prototype, for a copy), and the tile offset. Made once a segment from the patch, so that
+// telling a candidate hit costs no read of the per-primitive tables (in a scene of millions of leaves,
+// a cache miss a candidate).
+struct Excluded {
+  std::uint32_t disc = no_index;                 // a disc patch's disc
+  std::uint32_t triangles_lo = 0, triangles_hi = 0;  // [lo, hi): a planar patch's triangles, a mesh patch's one
+  std::uint32_t copy = no_index;                 // the copy, for a patch of a repeated group
+  int dx = 0, dy = 0;
 };
 
 // Intersection context carrying the exclusion; Embree passes it to the filter below.
 struct Context {
   RTCIntersectContext base;
   const struct Caster* caster;
-  Exclusion ex;
+  Excluded ex;
 };
 
 void device_error(void*, RTCError code, const char* str) {
@@ -51,7 +63,7 @@ struct Caster final : SegmentCaster {
   RTCScene scene = nullptr;
   const Scene* source = nullptr;
   std::vector<Ghost> ghost_triangles, ghost_discs;
-  std::vector<std::uint32_t> flat_discs;      // disc of each primitive of geom_discs
+  std::vector<std::uint32_t> flat_discs;      // disc of each primitive of geom_discs (empty: primitive i is disc i)
   // Triangle of each primitive of geom_triangles, when the repeated groups' triangles are left out of it
   // (empty: primitive i is triangle i).
   std::vector<std::uint32_t> flat_triangles;
@@ -60,7 +72,6 @@ struct Caster final : SegmentCaster {
   std::atomic<std::int64_t> embree_bytes{0};
   // Compact copies of what a hit needs, so that resolving one costs one small random read.
   std::vector<PatchId> triangle_patch, disc_patch;
-  std::vector<std::uint8_t> patch_planar;
   std::size_t primitives = 0;
 
   ~Caster() override {
@@ -83,9 +94,8 @@ struct Caster final : SegmentCaster {
       dy = in.dy;
       if (in.copy) {
         const Scene::Copy& c = source->copies()[in.first];
-        const Scene::CopyGroup& g = source->copy_groups()[c.group];
-        h.triangle = g.first_triangle + prim;
-        h.patch = c.first + (triangle_patch[h.triangle] - g.first);
+        h.triangle = in.first_triangle + prim;
+        h.patch = c.first + (triangle_patch[h.triangle] - source->copy_groups()[c.group].first);
       } else {
         h.disc = in.first + prim;
         h.patch = disc_patch[h.disc];
@@ -102,7 +112,7 @@ struct Caster final : SegmentCaster {
         dy = ghost_triangles[prim].dy;
         break;
       case geom_discs:
-        h.disc = flat_discs[prim];
+        h.disc = flat_discs.empty() ? prim : flat_discs[prim];
         break;
       default:
         h.disc = ghost_discs[prim].source;
@@ -113,12 +123,36 @@ struct Caster final : SegmentCaster {
     h.patch = h.triangle != no_index ? triangle_patch[h.triangle] : disc_patch[h.disc];
   }
 
-  bool excluded(unsigned inst, unsigned geom, unsigned prim, const Exclusion& ex) const {
-    SegmentHit h;
-    int dx, dy;
-    resolve(inst, geom, prim, h, dx, dy);
-    if (h.patch != ex.patch || dx != ex.dx || dy != ex.dy) return false;
-    return patch_planar[h.patch] || h.triangle == ex.triangle;
+  // Whether a candidate hit is the excluded image: what resolve() finds, without the patch.
+  bool excluded(unsigned inst, unsigned geom, unsigned prim, const Excluded& ex) const {
+    std::uint32_t disc = no_index, triangle = no_index, copy = no_index;
+    int dx = 0, dy = 0;
+    if (inst != RTC_INVALID_GEOMETRY_ID) {
+      const Instance& in = instances[inst - geom_first_instance];
+      dx = in.dx;
+      dy = in.dy;
+      if (in.copy) {
+        copy = in.first;
+        triangle = in.first_triangle + prim;
+      } else {
+        disc = in.first + prim;
+      }
+    } else if (geom == geom_triangles) {
+      triangle = flat_triangles.empty() ? prim : flat_triangles[prim];
+    } else if (geom == geom_ghost_triangles) {
+      triangle = ghost_triangles[prim].source;
+      dx = ghost_triangles[prim].dx;
+      dy = ghost_triangles[prim].dy;
+    } else if (geom == geom_discs) {
+      disc = flat_discs.empty() ? prim : flat_discs[prim];
+    } else {
+      disc = ghost_discs[prim].source;
+      dx = ghost_discs[prim].dx;
+      dy = ghost_discs[prim].dy;
+    }
+    if (dx != ex.dx || dy != ex.dy) return false;
+    if (disc != no_index) return disc == ex.disc;
+    return copy == ex.copy && triangle >= ex.triangles_lo && triangle < ex.triangles_hi;
   }
 
   static void filter(const RTCFilterFunctionNArguments* args) {
@@ -135,8 +169,22 @@ struct Caster final : SegmentCaster {
   void init_context(Context& ctx, const Exclusion& ex) const {
     rtcInitIntersectContext(&ctx.base);
     ctx.caster = this;
-    ctx.ex = ex;
-    if (ex.patch != no_patch) ctx.base.filter = &Caster::filter;
+    if (ex.patch == no_patch) return;
+    ctx.base.filter = &Caster::filter;
+    const Patch& p = source->patch(ex.patch);
+    Excluded& e = ctx.ex;
+    e.dx = ex.dx;
+    e.dy = ex.dy;
+    if (p.shape == PatchShape::disc) {
+      e.disc = p.first;
+    } else if (p.planar()) {
+      e.triangles_lo = p.first;
+      e.triangles_hi = p.first + p.count;
+    } else if (ex.triangle != no_index) {
+      e.triangles_lo = ex.triangle;
+      e.triangles_hi = ex.triangle + 1;
+    }
+    if (p.copy) e.copy = p.copy - 1;
   }
 
   static RTCRayHit make_ray(const Vec3& o, const Vec3& d, double tfar) {
@@ -334,17 +382,18 @@ void add_discs(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud
       const Scene::DiscCloud& cl = s.disc_clouds()[k];
       std::fill_n(in_cloud.begin() + cl.first_disc, std::size_t(cl.leaves) * cl.origins.size(), std::uint8_t(1));
     }
+  std::vector<std::uint32_t> flat;
   for (std::uint32_t k = 0; k < discs.size(); ++k)
-    if (!in_cloud[k]) c.flat_discs.push_back(k);
+    if (!in_cloud[k]) flat.push_back(k);
+  if (flat.size() < discs.size()) c.flat_discs = flat;
 
-  if (!c.flat_discs.empty()) {
-    attach(c, disc_geometry(c, c.flat_discs.size(), [&](std::size_t k) { return Placed{discs[c.flat_discs[k]], 0.0, 0.0}; }, Vec3{}),
-           geom_discs);
-    c.primitives += c.flat_discs.size();
+  if (!flat.empty()) {
+    attach(c, disc_geometry(c, flat.size(), [&](std::size_t k) { return Placed{discs[flat[k]], 0.0, 0.0}; }, Vec3{}), geom_discs);
+    c.primitives += flat.size();
   }
   if (!periodic) return;
   const Tile& tile = s.tile();
-  for (std::uint32_t k : c.flat_discs) {
+  for (std::uint32_t k : flat) {
     const Disc& d = discs[k];
     const Vec3 n(d.normal);
     const double r = d.radius;
@@ -467,7 +516,7 @@ void add_copy_instances(Caster& c, const Scene& s, bool periodic) {
       Bounds placed;  // the prototype's box, placed: a box around the copy
       for (int corner = 0; corner < 8; ++corner)
         placed.extend(pl.apply({corner & 1 ? box.hi.x : box.lo.x, corner & 2 ? box.hi.y : box.lo.y, corner & 4 ? box.hi.z : box.lo.z}));
-      place_instances(c, tile, gs, pl.rotation, pl.shift, placed, periodic, {m, 0, 0, true}, g.triangles);
+      place_instances(c, tile, gs, pl.rotation, pl.shift, placed, periodic, {m, 0, 0, true, g.first_triangle}, g.triangles);
     }
   }
 }
@@ -487,8 +536,6 @@ std::unique_ptr<SegmentCaster> make_segment_caster(const Scene& s, bool periodic
 
   for (const Triangle& t : s.triangles()) c->triangle_patch.push_back(t.patch);
   for (const Disc& d : s.discs()) c->disc_patch.push_back(d.patch);
-  c->patch_planar.resize(s.patch_count());
-  for (std::size_t i = 0; i < s.patch_count(); ++i) c->patch_planar[i] = s.patch(PatchId(i)).planar() ? 1 : 0;
 
   const std::vector<std::uint8_t> in_group = grouped_triangles(s);
   add_triangles(*c, s, in_group);

@@ -203,15 +203,28 @@ void reserve_lists(UninitVector<std::uint16_t>& lists, std::uint64_t entries) {
   lists.resize(std::max<std::uint64_t>(1, 4 * entries));
 }
 
-// Per-receiver coded lists of the sources of `targets` (K per slot; slots without rays skipped), both as
-// slots, sources in increasing order. The receivers are split into ranges, one task each: every task reads
-// all the targets (a stream) and counts and places only its own receivers' rays (the random writes), so the
-// result does not depend on the threads. The receivers are placed in batches of at most a 16th of the rays
-// (and at least 2^24), each coded before the next, so that beside the targets only one batch's sources are
-// held in four bytes. slot_of maps a target side to its slot. The targets are gone on return.
+// The targets' sides (K per slot; slots without rays skipped) as slots, in place, the ends (to_sky and the
+// others) kept: the one pass of random reads of the positions, so that the inversion's scans read the
+// targets alone.
 template <typename SlotOf>
-void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of,
-                             std::vector<std::uint64_t>& offsets, UninitVector<std::uint16_t>& lists) {
+void targets_to_slots(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k, SlotOf&& slot_of) {
+  parallel_for_chunks(rays.size(), 4096, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t s = b; s < e; ++s) {
+      if (!rays[s]) continue;
+      for (std::uint32_t& t : std::span<std::uint32_t>(targets.data() + s * std::size_t(k), std::size_t(k)))
+        if (t < to_itself) t = slot_of(t);
+    }
+  });
+}
+
+// Per-receiver coded lists of the sources of `targets` (K slots per slot; slots without rays skipped),
+// sources in increasing order. The receivers are split into ranges, one task each: every task reads all the
+// targets (a stream) and counts and places only its own receivers' rays (the random writes), so the result
+// does not depend on the threads. The receivers are placed in batches of at most a 16th of the rays (and at
+// least 2^24), each coded before the next, so that beside the targets only one batch's sources are held in
+// four bytes. The targets are gone on return.
+void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k,
+                    std::vector<std::uint64_t>& offsets, UninitVector<std::uint16_t>& lists) {
   const std::size_t slots = rays.size();
   const std::size_t parts = std::min<std::size_t>(slots, std::size_t(std::max(1, thread_count())));
   // op(t, s) for every ray of slot s that reached slot t in [lo, hi), each task over its range of receivers.
@@ -222,9 +235,7 @@ void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std:
         for (std::size_t s = 0; s < slots; ++s) {
           if (!rays[s]) continue;
           for (int r = 0; r < k; ++r) {
-            const std::uint32_t side = targets[s * k + r];
-            if (side >= to_itself) continue;
-            const std::uint32_t t = slot_of(side);
+            const std::uint32_t t = targets[s * k + r];  // to_itself and the other ends are above every slot
             if (t >= r_lo && t < r_hi) op(t, s);
           }
         }
@@ -389,8 +400,8 @@ FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOpti
   ff.m_seconds_casting = std::chrono::duration<double>(t1 - t0).count();
   for (std::size_t s = 0; s < sides; ++s) ff.m_total_rays += ff.m_rays[s];
   if (!split) {
-    invert_targets(
-        targets, ff.m_rays, k, [&](std::uint32_t side) { return ff.slot_of(side); }, ff.m_offsets, ff.m_lists);
+    targets_to_slots(targets, ff.m_rays, k, [&](std::uint32_t side) { return ff.slot_of(side); });
+    invert_targets(targets, ff.m_rays, k, ff.m_offsets, ff.m_lists);
   } else {
     std::vector<std::vector<std::uint64_t>> received = send_to_receivers(*partition, targets, ff.m_rays, k);
     for (std::size_t r = 0; r < received.size(); ++r)

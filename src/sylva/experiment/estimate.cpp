@@ -72,7 +72,8 @@ struct RadiosityPeak {
 //   exitance and its flux; over several ranks every rank holds them whole, and one more to share them).
 // - at the end, the solution's four (with E_dir and B1), and with R >= 2 replicates each one's exitance and
 //   B1 for the BRF; the lists are released unless the run keeps them (a sweep).
-// Between replicates the sum's irradiance and exitance and each earlier replicate's exitance are held, and
+// Between replicates the sum's irradiance and each earlier replicate's exitance are held (the mean exitance is
+// made from them at the end), and
 // every replicate's solver keeps its sunlit fractions (a float and two doubles a patch).
 // k: rays per emitting side in one replicate; emitting: the sides that cast them.
 RadiosityPeak radiosity_peak(const Experiment& x, std::uint64_t k, std::uint64_t emitting) {
@@ -87,7 +88,7 @@ RadiosityPeak radiosity_peak(const Experiment& x, std::uint64_t k, std::uint64_t
   const std::uint64_t lists = rays * coded_bytes_per_ray / 100 + sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t));
   const std::uint64_t slots = patches * 2 * sizeof(std::uint32_t);  // the spatial order's maps
   const std::uint64_t earlier_lists = x.radiosity.keep_form_factors ? (replicates - 1) * lists : 0;
-  const std::uint64_t held = (replicates > 1 ? 2 + (replicates - 1) : 0) * array;
+  const std::uint64_t held = (replicates > 1 ? 1 + (replicates - 1) : 0) * array;
   const std::uint64_t sunlit = replicates * patches * (sizeof(float) + 2 * sizeof(double));
   const std::uint64_t iteration = (4 + (r_n > 1 ? 1 : 0)) * array + patches * sizeof(double);  // and the areas
   const std::uint64_t end = (replicates > 1 ? 4 + 2 * replicates : 4) * array;

@@ -18,21 +18,17 @@ RadiativeSolution ReplicatedRadiositySolver::solve(const RadiativeScene& scene, 
   SolutionAverage mean;
   for (const auto& solver : m_solvers) {
     RadiativeSolution r = solver->solve(scene, views);
-    // Held from one replicate to the next: the sum's irradiance and exitance, and each replicate's exitance
-    // (what the sensor reads of it). The direct sun's terms are made again at the end from each solver's
-    // sunlit fractions, so they are not held through the next replicate's form factors and iteration.
+    // Held from one replicate to the next: the sum's irradiance, and each replicate's exitance (what the
+    // sensor reads of it), from which the mean's is made at the end. The direct sun's terms are made again
+    // at the end from each solver's sunlit fractions, so they are not held through the next replicate's form
+    // factors and iteration.
     for (std::vector<double>* v : {&r.direct_irradiance, &r.first_exitance}) std::vector<double>().swap(*v);
     std::vector<double> irradiance = std::move(r.irradiance), exitance = std::move(r.exitance);
     RadiativeSolution kept = r;  // the replicate's small fields
     r.irradiance = std::move(irradiance);
-    r.exitance = std::move(exitance);
-    if (m_last.empty()) {
-      kept.exitance = r.exitance;
-      mean.add(std::move(r));
-    } else {
-      mean.add(r);
-      kept.exitance = std::move(r.exitance);
-    }
+    r.exitance.clear();
+    kept.exitance = std::move(exitance);
+    mean.add(std::move(r));
     m_last.push_back(std::move(kept));
   }
   for (std::size_t i = 0; i < m_solvers.size(); ++i) {
@@ -41,7 +37,14 @@ RadiativeSolution ReplicatedRadiositySolver::solve(const RadiativeScene& scene, 
     mean.add_direct_terms(terms);
     m_last[i].first_exitance = std::move(terms.first_exitance);
   }
-  return mean.take_mean();
+  RadiativeSolution m = mean.take_mean();
+  // The mean exitance: the replicates' summed in their order, then scaled, as SolutionAverage sums a field.
+  m.exitance = m_last.front().exitance;
+  for (std::size_t i = 1; i < m_last.size(); ++i)
+    for (std::size_t j = 0; j < m.exitance.size(); ++j) m.exitance[j] += m_last[i].exitance[j];
+  const double w = 1.0 / double(m_last.size());
+  for (double& e : m.exitance) e *= w;
+  return m;
 }
 
 }  // namespace sylva

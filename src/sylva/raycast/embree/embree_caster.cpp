@@ -85,74 +85,69 @@ struct Caster final : SegmentCaster {
     if (e != RTC_ERROR_NONE) throw InternalError(fmt::format("Embree failed while {} (error {})", what, int(e)));
   }
 
-  // Patch, triangle and disc of an Embree hit, and the tile offset of the instance hit.
-  void resolve(unsigned inst, unsigned geom, unsigned prim, SegmentHit& h, int& dx, int& dy) const {
-    dx = dy = 0;
+  // The primitive of an Embree hit: a disc or a triangle (a copy's: its prototype's, with the copy's index),
+  // and the tile offset of the image hit. Read from the small per-instance tables only (and, for scenes
+  // that leave triangles or discs out of the flat meshes, their index maps).
+  struct Primitive {
+    std::uint32_t disc = no_index, triangle = no_index, copy = no_index;
+    int dx = 0, dy = 0;
+  };
+  Primitive locate(unsigned inst, unsigned geom, unsigned prim) const {
+    Primitive p;
     if (inst != RTC_INVALID_GEOMETRY_ID) {
       const Instance& in = instances[inst - geom_first_instance];
-      dx = in.dx;
-      dy = in.dy;
+      p.dx = in.dx;
+      p.dy = in.dy;
       if (in.copy) {
-        const Scene::Copy& c = source->copies()[in.first];
-        h.triangle = in.first_triangle + prim;
-        h.patch = c.first + (triangle_patch[h.triangle] - source->copy_groups()[c.group].first);
+        p.copy = in.first;
+        p.triangle = in.first_triangle + prim;
       } else {
-        h.disc = in.first + prim;
-        h.patch = disc_patch[h.disc];
+        p.disc = in.first + prim;
       }
-      return;
+      return p;
     }
     switch (geom) {
       case geom_triangles:
-        h.triangle = flat_triangles.empty() ? prim : flat_triangles[prim];
+        p.triangle = flat_triangles.empty() ? prim : flat_triangles[prim];
         break;
       case geom_ghost_triangles:
-        h.triangle = ghost_triangles[prim].source;
-        dx = ghost_triangles[prim].dx;
-        dy = ghost_triangles[prim].dy;
+        p.triangle = ghost_triangles[prim].source;
+        p.dx = ghost_triangles[prim].dx;
+        p.dy = ghost_triangles[prim].dy;
         break;
       case geom_discs:
-        h.disc = flat_discs.empty() ? prim : flat_discs[prim];
+        p.disc = flat_discs.empty() ? prim : flat_discs[prim];
         break;
       default:
-        h.disc = ghost_discs[prim].source;
-        dx = ghost_discs[prim].dx;
-        dy = ghost_discs[prim].dy;
+        p.disc = ghost_discs[prim].source;
+        p.dx = ghost_discs[prim].dx;
+        p.dy = ghost_discs[prim].dy;
         break;
     }
-    h.patch = h.triangle != no_index ? triangle_patch[h.triangle] : disc_patch[h.disc];
+    return p;
   }
 
-  // Whether a candidate hit is the excluded image: what resolve() finds, without the patch.
-  bool excluded(unsigned inst, unsigned geom, unsigned prim, const Excluded& ex) const {
-    std::uint32_t disc = no_index, triangle = no_index, copy = no_index;
-    int dx = 0, dy = 0;
-    if (inst != RTC_INVALID_GEOMETRY_ID) {
-      const Instance& in = instances[inst - geom_first_instance];
-      dx = in.dx;
-      dy = in.dy;
-      if (in.copy) {
-        copy = in.first;
-        triangle = in.first_triangle + prim;
-      } else {
-        disc = in.first + prim;
-      }
-    } else if (geom == geom_triangles) {
-      triangle = flat_triangles.empty() ? prim : flat_triangles[prim];
-    } else if (geom == geom_ghost_triangles) {
-      triangle = ghost_triangles[prim].source;
-      dx = ghost_triangles[prim].dx;
-      dy = ghost_triangles[prim].dy;
-    } else if (geom == geom_discs) {
-      disc = flat_discs.empty() ? prim : flat_discs[prim];
+  // Patch, triangle and disc of an Embree hit, and the tile offset of the instance hit.
+  void resolve(unsigned inst, unsigned geom, unsigned prim, SegmentHit& h, int& dx, int& dy) const {
+    const Primitive p = locate(inst, geom, prim);
+    dx = p.dx;
+    dy = p.dy;
+    h.disc = p.disc;
+    h.triangle = p.triangle;
+    if (p.copy != no_index) {
+      const Scene::Copy& c = source->copies()[p.copy];
+      h.patch = c.first + (triangle_patch[p.triangle] - source->copy_groups()[c.group].first);
     } else {
-      disc = ghost_discs[prim].source;
-      dx = ghost_discs[prim].dx;
-      dy = ghost_discs[prim].dy;
+      h.patch = p.triangle != no_index ? triangle_patch[p.triangle] : disc_patch[p.disc];
     }
-    if (dx != ex.dx || dy != ex.dy) return false;
-    if (disc != no_index) return disc == ex.disc;
-    return copy == ex.copy && triangle >= ex.triangles_lo && triangle < ex.triangles_hi;
+  }
+
+  // Whether a candidate hit is the excluded image: what resolve() finds, without reading its patch.
+  bool excluded(unsigned inst, unsigned geom, unsigned prim, const Excluded& ex) const {
+    const Primitive p = locate(inst, geom, prim);
+    if (p.dx != ex.dx || p.dy != ex.dy) return false;
+    if (p.disc != no_index) return p.disc == ex.disc;
+    return p.copy == ex.copy && p.triangle >= ex.triangles_lo && p.triangle < ex.triangles_hi;
   }
 
   static void filter(const RTCFilterFunctionNArguments* args) {

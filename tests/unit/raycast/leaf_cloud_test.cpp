@@ -80,6 +80,37 @@ TEST(LeafCloud, InstancedHitsEqualTheLeavesStoredOneByOne) {
   EXPECT_GT(hits, 15000);
 }
 
+TEST(LeafCloud, LoneLeavesBesideAnInstancedCloudDoNotHitThemselves) {
+  // Leaves added one by one after an instanced cloud are cast one by one, by their own index among the
+  // discs: a ray leaving one must be found as it is in the scene stored leaf by leaf, and never hit its leaf
+  // before it crosses a wall.
+  const auto cloud = sphere_cloud(2000, 1.0, 0.05, 17);
+  Pair p = make_scenes(cloud, {{0, 0, 2}, {-2.9, 0.5, 2.2}});
+  const auto lone = sphere_cloud(300, 2.5, 0.05, 19);
+  const PatchId first_lone = PatchId(p.flat.patch_count());
+  for (const Disc& d : lone)
+    for (Scene* s : {&p.instanced, &p.flat}) s->add_disc(Vec3(d.centre) + Vec3{0, 0, 2}, Vec3(d.normal), d.radius, ComponentId(1));
+  ASSERT_EQ(p.instanced.instanced_clouds(), std::vector<std::uint8_t>{1});
+  const auto a = make_ray_caster(p.instanced), b = make_ray_caster(p.flat);
+  Rng rng(23, 0);
+  int hits = 0, self_images = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const PatchId from = first_lone + PatchId(i % lone.size());
+    const SurfacePoint sp = p.flat.sample_point(from, rng.uniform(), rng.uniform());
+    const Vec3 dir = sample_uniform_sphere(rng.uniform(), rng.uniform());
+    const Hit ha = a->intersect(Ray::leaving(sp, dir)), hb = b->intersect(Ray::leaving(sp, dir));
+    ASSERT_EQ(ha.kind, hb.kind) << i;
+    if (!ha.hit()) continue;
+    ++hits;
+    ASSERT_EQ(ha.patch, hb.patch) << i;
+    // A ray that crossed a wall may meet the leaf's image in the next tile; one that did not, never its leaf.
+    if (ha.wraps == 0) ASSERT_NE(ha.patch, from) << i;
+    else self_images += ha.patch == from;
+  }
+  EXPECT_GT(hits, 2000);
+  std::printf("%d of %d hits on the leaf's own image in another tile\n", self_images, hits);
+}
+
 TEST(LeafCloud, InstancesAreStoredOnce) {
   // 20 instances of 5,000 leaves: Embree's memory must stay well below the leaf-by-leaf build.
   const auto cloud = sphere_cloud(5000, 0.8, 0.04, 5);

@@ -88,7 +88,7 @@ RadiosityPeak radiosity_peak(const Experiment& x, std::uint64_t k, std::uint64_t
   const std::uint64_t lists = rays * coded_bytes_per_ray / 100 + sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t));
   const std::uint64_t slots = patches * 2 * sizeof(std::uint32_t);  // the spatial order's maps
   const std::uint64_t earlier_lists = x.radiosity.keep_form_factors ? (replicates - 1) * lists : 0;
-  const std::uint64_t held = (replicates > 1 ? 1 + (replicates - 1) : 0) * array;
+  const std::uint64_t held = (replicates > 1 ? replicates : 0) * array;  // the sum's irradiance, R - 1 exitances
   const std::uint64_t sunlit = replicates * patches * (sizeof(float) + 2 * sizeof(double));
   const std::uint64_t iteration = (4 + (r_n > 1 ? 1 : 0)) * array + patches * sizeof(double);  // and the areas
   const std::uint64_t end = (replicates > 1 ? 4 + 2 * replicates : 4) * array;

@@ -95,12 +95,20 @@ void SolutionAverage::add_direct_terms(const RadiativeSolution& terms) {
   add_direct_fields(*m_sum, terms);
 }
 
+void SolutionAverage::add_exitance(const std::vector<double>& exitance) {
+  SYLVA_CHECK(m_sum.has_value() && m_exitances < m_count, "exitances of {} solutions for {} added", m_exitances + 1, m_count);
+  ++m_exitances;
+  add_scaled(m_sum->exitance, exitance, 1.0);
+}
+
 RadiativeSolution SolutionAverage::take_mean() {
   SYLVA_CHECK(m_sum.has_value(), "no replicates to average");
   RadiativeSolution m = std::move(*m_sum);
   m_sum.reset();
-  const std::size_t count = std::exchange(m_count, 0), direct_terms = std::exchange(m_direct_terms, 0);
+  const std::size_t count = std::exchange(m_count, 0), direct_terms = std::exchange(m_direct_terms, 0),
+                    exitances = std::exchange(m_exitances, 0);
   SYLVA_CHECK(direct_terms == 0 || direct_terms == count, "direct terms of {} solutions of {}", direct_terms, count);
+  SYLVA_CHECK(exitances == 0 || exitances == count, "exitances of {} solutions of {}", exitances, count);
   if (count == 1) return m;
   const double w = 1.0 / double(count);
   for (std::vector<double>* v : {&m.irradiance, &m.direct_irradiance, &m.exitance, &m.first_exitance})

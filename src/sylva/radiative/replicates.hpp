@@ -28,6 +28,10 @@ class SolutionAverage {
   // Adds the direct sun's terms (direct_irradiance and first_exitance) of a solution added without them: one
   // call per solution added, in the order they were added, so that the sums are those add() would make.
   void add_direct_terms(const RadiativeSolution& terms);
+  // Adds the exitance of a solution added without it (its field empty), under the same rule: one call per
+  // solution, in their order. A caller that keeps each solution's exitance anyway need not hold a sum of
+  // them beside it until the end.
+  void add_exitance(const std::vector<double>& exitance);
   std::size_t count() const { return m_count; }
   // The mean, taken out of the average (which is empty after it, so that the sum is not copied). Throws
   // InternalError when nothing was added.
@@ -35,7 +39,7 @@ class SolutionAverage {
 
  private:
   std::optional<RadiativeSolution> m_sum;
-  std::size_t m_count = 0, m_direct_terms = 0;
+  std::size_t m_count = 0, m_direct_terms = 0, m_exitances = 0;
 };
 
 // Puts the solution's noise into BRFs taken from the mean of R >= 2 replicates, each band carrying the

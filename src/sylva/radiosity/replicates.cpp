@@ -36,15 +36,9 @@ RadiativeSolution ReplicatedRadiositySolver::solve(const RadiativeScene& scene, 
     m_solvers[i]->add_direct_terms(scene, terms);
     mean.add_direct_terms(terms);
     m_last[i].first_exitance = std::move(terms.first_exitance);
+    mean.add_exitance(m_last[i].exitance);
   }
-  RadiativeSolution m = mean.take_mean();
-  // The mean exitance: the replicates' summed in their order, then scaled, as SolutionAverage sums a field.
-  m.exitance = m_last.front().exitance;
-  for (std::size_t i = 1; i < m_last.size(); ++i)
-    for (std::size_t j = 0; j < m.exitance.size(); ++j) m.exitance[j] += m_last[i].exitance[j];
-  const double w = 1.0 / double(m_last.size());
-  for (double& e : m.exitance) e *= w;
-  return m;
+  return mean.take_mean();
 }
 
 }  // namespace sylva

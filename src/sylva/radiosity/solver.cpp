@@ -220,36 +220,19 @@ class HitListIteration {
     }
   }
 
-  // NA: the active bands, or 0 for any number. With NA fixed the sums stay in registers (a sum held in
-  // memory would add a store-to-load wait to every entry of the lists); the order of the additions is the
-  // same either way.
+  // NA: the active bands, or 0 for any number.
   template <std::size_t NA>
   void gather() {
-    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = NA ? NA : m_active.size();
+    const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = m_active.size();
     parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      std::vector<double> dh(2 * m_nb, 0.0), any_acc(NA ? 0 : na);
-      std::array<double, NA> fixed_acc{};
-      double* const acc = NA ? fixed_acc.data() : any_acc.data();
+      std::vector<double> dh(2 * m_nb, 0.0), acc(na);
       const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
       const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
       for (std::size_t j = lo; j < hi; ++j) {
         const double inv_a = 1.0 / m_area[j];
         for (std::size_t side = 0; side < 2; ++side) {
           const std::size_t l = 2 * j + side;
-          if constexpr (NA > 0) {
-            std::array<double, NA> sum{};
-            m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
-              const double* f = &m_flux[std::size_t(src) * NA];
-              for (std::size_t a = 0; a < NA; ++a) sum[a] += f[a];
-            });
-            fixed_acc = sum;
-          } else {
-            std::fill_n(acc, na, 0.0);
-            m_ff.for_each_source(2 * m_first + l, [&](std::uint32_t src) {
-              const double* f = &m_flux[std::size_t(src) * na];
-              for (std::size_t a = 0; a < na; ++a) acc[a] += f[a];
-            });
-          }
+          sum_sources<NA>(2 * m_first + l, acc.data());
           for (std::size_t a = 0; a < na; ++a) {
             const std::size_t k = m_active[a];
             dh[side * m_nb + k] = acc[a] * inv_a;
@@ -259,6 +242,28 @@ class HitListIteration {
         scatter(j, dh.data());
       }
     });
+  }
+
+  // The flux of the sources of the receiver at `slot`, per active band, into out. With NA fixed the sums
+  // stay in registers (a sum held in memory adds a store-to-load wait to every entry of the lists); either
+  // way the same additions in the same order.
+  template <std::size_t NA>
+  void sum_sources(std::size_t slot, double* out) const {
+    if constexpr (NA > 0) {
+      std::array<double, NA> sum{};
+      m_ff.for_each_source(slot, [&](std::uint32_t src) {
+        const double* f = &m_flux[std::size_t(src) * NA];
+        for (std::size_t a = 0; a < NA; ++a) sum[a] += f[a];
+      });
+      std::copy(sum.begin(), sum.end(), out);
+    } else {
+      const std::size_t na = m_active.size();
+      std::fill_n(out, na, 0.0);
+      m_ff.for_each_source(slot, [&](std::uint32_t src) {
+        const double* f = &m_flux[std::size_t(src) * na];
+        for (std::size_t a = 0; a < na; ++a) out[a] += f[a];
+      });
+    }
   }
 
   const FormFactors& m_ff;

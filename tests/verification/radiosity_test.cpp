@@ -132,6 +132,47 @@ TEST(Radiosity, NearConservativeNirLeavesConverge) {
   EXPECT_NEAR(r.energy.closure(0), 0.0, 1e-12 * r.energy.incident[0]);
 }
 
+TEST(Radiosity, GeometricTailReachesTheSameFixedPointInFewerOrders) {
+  // Near-conservative NIR leaves over a bright soil (the slowest series): the fixed point from the plain
+  // series run to 1e-13 is the reference. At the default tolerance the extrapolated series needs far fewer
+  // orders and is no farther from it than the plain one; at 1e-13 both are the same solution to round-off.
+  OpticalTable t(BandSet({{"nir", 867, {}}}));
+  t.add(ComponentOptics::ground("soil", {0.5624}));
+  t.add(ComponentOptics::two_sided("leaf", {0.50}, {0.45}));
+  const RadiativeScene world(canopy(4.0, 1.5), t, light(30, 0.2));
+  const auto run = [&](bool extrapolate, double tolerance) {
+    RadiosityOptions o;
+    o.form_factors.rays_per_side = 16;
+    o.tolerance = tolerance;
+    o.extrapolate = extrapolate;
+    RadiativeSolution r = RadiositySolver(o).solve(world);
+    EXPECT_TRUE(r.radiosity->converged);
+    EXPECT_NEAR(r.energy.closure(0), 0.0, 1e-12 * r.energy.incident[0]);
+    return r;
+  };
+  const RadiativeSolution ref = run(false, 1e-13), plain = run(false, 1e-6), fast = run(true, 1e-6),
+                          fast_ref = run(true, 1e-13);
+  // The largest difference of the sides' exitance from the reference's, relative to the mean exitance.
+  const auto error = [&](const RadiativeSolution& r) {
+    double worst = 0, mean = 0;
+    for (std::size_t i = 0; i < ref.exitance.size(); ++i) {
+      worst = std::max(worst, std::abs(r.exitance[i] - ref.exitance[i]));
+      mean += ref.exitance[i] / double(ref.exitance.size());
+    }
+    return worst / mean;
+  };
+  std::printf("orders: plain %d, extrapolated %d (%d tails); to 1e-13: %d, %d; error %.3g, %.3g, %.3g\n",
+              plain.radiosity->iterations, fast.radiosity->iterations, fast.radiosity->tails_added,
+              ref.radiosity->iterations, fast_ref.radiosity->iterations, error(plain), error(fast), error(fast_ref));
+  EXPECT_EQ(plain.radiosity->tails_added, 0);
+  EXPECT_GE(fast.radiosity->tails_added, 1);
+  EXPECT_LT(fast.radiosity->iterations, plain.radiosity->iterations * 2 / 3);
+  EXPECT_LT(fast_ref.radiosity->iterations, ref.radiosity->iterations * 2 / 3);
+  EXPECT_LT(error(fast), std::max(error(plain), 1e-7));
+  EXPECT_LT(error(fast_ref), 1e-10);
+  EXPECT_NEAR(fast.energy.albedo(0), ref.energy.albedo(0), 1e-5 * ref.energy.albedo(0));
+}
+
 TEST(Radiosity, EachBandStopsOnItsOwnAndIsWhatItsSolveAloneGives) {
   // Red converges in a few orders, the NIR in many; the orders after red's stop carry the NIR only. Each band
   // of the two-band solve is, to the bit, the solve of that band alone: the same orders, exitance,

@@ -280,7 +280,8 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   const RadiosityReport r = res.primary().solution.radiosity.value_or(RadiosityReport{});
   if (res.primary().solution.radiosity)
     j["radiosity"] = {{"replicates", x.replicates}, {"rays_per_side", r.rays_per_side}, {"form_factor_rays", r.form_factor_rays},
-                      {"buried_rays", r.buried_rays}, {"sun_rays", r.sun_rays}, {"iterations", r.iterations}, {"converged", r.converged},
+                      {"buried_rays", r.buried_rays}, {"sun_rays", r.sun_rays}, {"iterations", r.iterations},
+                      {"extrapolate", x.radiosity.extrapolate}, {"tails_added", r.tails_added}, {"converged", r.converged},
                       {"residual", r.residual}, {"form_factor_bytes", r.form_factor_bytes},
                       {"exchanged_bytes", {{"form_factors", r.exchanged_bytes_form_factors}, {"iteration", r.exchanged_bytes_iteration}}}};
   j["sensor"] = {{"projection", x.sensor.projection == Projection::orthographic ? "orthographic" : "perspective"},

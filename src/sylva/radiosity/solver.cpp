@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -18,6 +19,37 @@ namespace {
 using radiosity_detail::Clock;
 using radiosity_detail::seconds_since;
 
+// Recognises when a band's orders have become geometric, dB_(k+1) = lambda dB_k: the series' slowest mode
+// alone is left. Its tail from order k is then dB_k / (1 - lambda), which the iteration adds at once (an
+// overshoot); the next order subtracts lambda times what that sent (scatter(transport(c dB_k)) - lambda c dB_k,
+// c = 1 / (1 - lambda)), which is exactly the Neumann series of what is left: the fixed point is the same, only
+// the orders to it are fewer, and every flux still goes out along the rays (the budget is unchanged). lambda is
+// taken when the ratio of successive orders, sum(A |dB|), has changed by less than 1e-3 (1 - lambda) over the
+// last two orders and the signed sums sum(A dB) give the same ratio (one mode of one sign). After an overshoot
+// the orders are the remainder's, so it waits for three more before the next.
+class GeometricTail {
+ public:
+  // This band's sums over the order's exitance: signed and absolute. Returns lambda when the tail is to be
+  // added at this order, else 0.
+  double observe(double signed_sum, double abs_sum) {
+    const double ratio = m_abs > 0 ? abs_sum / m_abs : 0.0, signed_ratio = m_signed != 0 ? signed_sum / m_signed : 0.0;
+    const double before = m_ratio;
+    m_abs = abs_sum;
+    m_signed = signed_sum;
+    m_ratio = ratio;
+    if (++m_seen < 3 || !(ratio > 0 && ratio < kLargest)) return 0.0;
+    const double close = 1e-3 * (1 - ratio);
+    if (std::abs(ratio - before) > close || std::abs(signed_ratio - ratio) > close) return 0.0;
+    *this = GeometricTail();
+    return ratio;
+  }
+
+ private:
+  static constexpr double kLargest = 0.999;  // the tail factor 1 / (1 - lambda) stays below 1000
+  double m_abs = 0, m_signed = 0, m_ratio = 0;
+  int m_seen = 0;
+};
+
 // The order-by-order sum over the hit lists, in slot space (FormFactors: slot 2 * position + side bit, the
 // patches in the partition's spatial order). Per side and band: db the exitance an order makes, flux what each
 // of the side's rays carries; the irradiance an order brings is scattered as it is gathered, a patch at a
@@ -29,11 +61,12 @@ using radiosity_detail::seconds_since;
 // exitance and irradiance, so that every rank holds the whole solution.
 class HitListIteration {
  public:
-  // h0: the sources' irradiance per side, which the first order scatters.
+  // h0: the sources' irradiance per side, which the first order scatters. extrapolate: whether a band's
+  // geometric tail is added at once (GeometricTail).
   HitListIteration(const FormFactors& ff, const PatchOptics& optics, const Scene& scene, const PatchPartition& part,
-                   RadiativeSolution& sol, std::vector<double> h0)
+                   RadiativeSolution& sol, std::vector<double> h0, bool extrapolate)
       : m_ff(ff), m_optics(optics), m_part(part), m_sol(sol), m_first(part.begin()), m_n(part.own_patches()),
-        m_nb(optics.bands), m_area(m_n), m_irradiance(2 * m_n * m_nb) {
+        m_nb(optics.bands), m_extrapolate(extrapolate), m_area(m_n), m_irradiance(2 * m_n * m_nb) {
     for (std::size_t j = 0; j < m_n; ++j) m_area[j] = scene.patch(part.patch_at(m_first + j)).area;
     for (std::size_t l = 0; l < 2 * m_n; ++l)
       std::copy_n(&h0[std::size_t(side_of(l)) * m_nb], m_nb, &m_irradiance[l * m_nb]);
@@ -59,31 +92,36 @@ class HitListIteration {
     for_own_patches(nullptr, 0, [&](std::size_t j, double*) { scatter(j, &m_irradiance[2 * j * m_nb]); });
   }
 
-  // Adds the order's exitance to the solution. A band whose order is, relative to its total exitance, below
-  // the tolerance is done: what its order would send out is its unconverged flux, and the next orders carry
-  // only the bands still active (a band that stopped has no irradiance and no exitance from then on). True
-  // when every band is done. The residuals are the solution's.
+  // Adds the order's exitance to the solution. A band whose order is, relative to its total exitance
+  // (sum(A |dB|) / sum(A B)), below the tolerance is done: what its order would send out is its unconverged
+  // flux, and the next orders carry only the bands still active (a band that stopped has no irradiance and no
+  // exitance from then on). An active band whose orders have become geometric has its tail added
+  // (GeometricTail). True when every band is done. The residuals are the solution's.
   bool add_order(double tolerance) {
-    const auto sums = sum_own_patches(2 * m_nb, [&](std::size_t j, double* out) {
+    const auto sums = sum_own_patches(3 * m_nb, [&](std::size_t j, double* out) {
       for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
         for (std::size_t k = 0; k < m_nb; ++k) {
-          m_exitance[l * m_nb + k] += m_db[l * m_nb + k];
-          out[k] += m_area[j] * m_db[l * m_nb + k];
+          const double db = m_db[l * m_nb + k];
+          m_exitance[l * m_nb + k] += db;
+          out[k] += m_area[j] * db;
           out[m_nb + k] += m_area[j] * m_exitance[l * m_nb + k];
+          out[2 * m_nb + k] += m_area[j] * std::abs(db);
         }
     });
     std::vector<std::uint32_t> active;
-    std::vector<double> leaves;
+    std::vector<double> leaves, lambda(m_nb, 0.0);
     for (const std::uint32_t k : m_active) {
-      m_residual[k] = sums[m_nb + k] > 0 ? sums[k] / sums[m_nb + k] : 0.0;
+      m_residual[k] = sums[m_nb + k] > 0 ? sums[2 * m_nb + k] / sums[m_nb + k] : 0.0;
       if (m_residual[k] >= tolerance) {
         active.push_back(k);
+        if (m_extrapolate) lambda[k] = m_tails[k].observe(sums[k], sums[2 * m_nb + k]);
         continue;
       }
       if (leaves.empty()) leaves = leaving();
       m_unconverged[k] = leaves[k];
     }
     m_active = std::move(active);
+    if (std::any_of(lambda.begin(), lambda.end(), [](double x) { return x > 0; })) add_tails(std::move(lambda));
     return m_active.empty();
   }
 
@@ -136,6 +174,8 @@ class HitListIteration {
   }
 
   std::vector<double>& residual() { return m_residual; }
+  // The orders that added a geometric tail.
+  int tails_added() const { return m_tails_added; }
   // Bytes this rank received from the others.
   std::uint64_t received_bytes() const { return m_received; }
 
@@ -148,6 +188,29 @@ class HitListIteration {
         for (std::size_t k = 0; k < m_nb; ++k) out[k] += a * m_db[l * m_nb + k];
       }
     });
+  }
+
+  // Adds each band's geometric tail, c - 1 more times its order's exitance (c = 1 / (1 - lambda[k]); lambda 0:
+  // none), to the solution and to what the order sends; the next gather subtracts lambda times it.
+  void add_tails(std::vector<double> lambda) {
+    std::vector<double> more(m_nb, 0.0);
+    for (std::size_t k = 0; k < m_nb; ++k)
+      if (lambda[k] > 0) more[k] = lambda[k] / (1 - lambda[k]);
+    for_own_patches(nullptr, 0, [&](std::size_t j, double*) {
+      for (std::size_t i = 2 * j * m_nb; i < 2 * (j + 1) * m_nb; ++i) {
+        const double add = more[i % m_nb] * m_db[i];
+        m_exitance[i] += add;
+        m_db[i] += add;
+      }
+    });
+    m_lambda = std::move(lambda);
+    ++m_tails_added;
+  }
+
+  // After an order that added a tail: patch j's new exitance less lambda times what it sent (old, its two
+  // sides' bands).
+  void subtract_tail(std::size_t j, const double* old) {
+    for (std::size_t i = 0; i < 2 * m_nb; ++i) m_db[2 * j * m_nb + i] -= m_lambda[i % m_nb] * old[i];
   }
 
   std::uint32_t side_of(std::size_t local_slot) const { return m_ff.side_at(std::uint32_t(2 * m_first + local_slot)); }
@@ -224,8 +287,9 @@ class HitListIteration {
   template <std::size_t NA>
   void gather() {
     const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = m_active.size();
+    const bool tail = !m_lambda.empty();
     parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      std::vector<double> dh(2 * m_nb, 0.0), acc(na);
+      std::vector<double> dh(2 * m_nb, 0.0), acc(na), old(tail ? 2 * m_nb : 0);
       const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
       const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
       for (std::size_t j = lo; j < hi; ++j) {
@@ -239,9 +303,12 @@ class HitListIteration {
             m_irradiance[l * m_nb + k] += dh[side * m_nb + k];
           }
         }
+        if (tail) std::copy_n(&m_db[2 * j * m_nb], 2 * m_nb, old.data());
         scatter(j, dh.data());
+        if (tail) subtract_tail(j, old.data());
       }
     });
+    m_lambda.clear();
   }
 
   // The flux of the sources of the receiver at `slot`, per active band, into out. With NA fixed the sums
@@ -271,6 +338,10 @@ class HitListIteration {
   const PatchPartition& m_part;
   RadiativeSolution& m_sol;
   std::size_t m_first, m_n, m_nb;  // this rank's first position and patches; bands
+  bool m_extrapolate;
+  std::vector<GeometricTail> m_tails = std::vector<GeometricTail>(m_nb);
+  std::vector<double> m_lambda;    // per band, after an order that added a tail; else empty
+  int m_tails_added = 0;
   std::vector<double> m_area;      // of this rank's patches
   std::vector<double> m_re;        // per own slot, 1 / (1 - returned fraction), or empty
   // Per own slot and band: the solution's irradiance and exitance, and the current order's exitance.
@@ -331,7 +402,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   rep.seconds_sun = m_cache->seconds_sun();
   rep.exchanged_bytes_form_factors = ff.exchanged_bytes();
 
-  HitListIteration orders(ff, optics, scene.geometry(), part, sol, std::move(h0));
+  HitListIteration orders(ff, optics, scene.geometry(), part, sol, std::move(h0), m_options.extrapolate);
   // first_exitance stays the first emission (the BRF sensor's single scattering at a point); what the
   // returns add to it is counted with the multiple scattering.
   Progress progress("radiosity", 0, "orders");
@@ -350,6 +421,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   // what the iteration did not follow further.
   sol.energy.unconverged = orders.unconverged();
   rep.residual = orders.residual();
+  rep.tails_added = orders.tails_added();
   orders.finish();
   rep.ranks = part.parts();
   rep.exchanged_bytes_iteration = orders.received_bytes();

@@ -74,8 +74,10 @@ struct Fixture {
 TEST(DenseRadiosity, JacobiGivesTheHitListSolutionPerSideAndBand) {
   Fixture f;
   ASSERT_GT(f.scene.patch_count(), 300u);
-  RadiositySolver lists(f.x.radiosity);
-  DenseRadiositySolver dense(f.x.radiosity, DenseIteration::jacobi);
+  RadiosityOptions o = f.x.radiosity;
+  o.extrapolate = false;  // the plain series, order by order, as the dense Jacobi sums it
+  RadiositySolver lists(o);
+  DenseRadiositySolver dense(o, DenseIteration::jacobi);
   const RadiativeSolution a = lists.solve(f.x.world);
   const RadiativeSolution b = dense.solve(f.x.world);
   // The same orders of scattering, stopped by the same rule.
@@ -97,6 +99,7 @@ TEST(DenseRadiosity, GaussSeidelConvergesToTheSameSolutionInFewerSweeps) {
   Fixture f;
   RadiosityOptions o = f.x.radiosity;
   o.tolerance = 1e-11;  // both close to the fixed point, so that the iterations' different truncations vanish
+  o.extrapolate = false;  // fewer sweeps than the plain series (the geometric tail takes fewer still)
   RadiositySolver lists(o);
   DenseRadiositySolver dense(o, DenseIteration::gauss_seidel);
   const RadiativeSolution a = lists.solve(f.x.world);

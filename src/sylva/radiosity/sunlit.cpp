@@ -36,33 +36,42 @@ DirectSun compute_direct_sun(const RadiativeScene& world, int samples, std::uint
     const std::size_t begin = first + b, end = first + e;
     std::vector<Point2> pts(m);
     std::vector<SurfacePoint> points(m);
+    std::vector<Ray> rays;
+    std::vector<double> cosines;
+    std::vector<std::uint8_t> blocked(m);
     for (std::size_t k = begin; k < end; ++k) {
       const std::size_t i = order[k];
       // A stream of its own, apart from the form factors' streams of the same seed.
       Rng rng = Rng::for_task(seed ^ 0x73756e6c6974ULL, i);
       stratified_2d(rng, nx, ny, pts);
-      int lit = 0, rays = 0;
-      double cf = 0, cb = 0;
       scene.sample_points(PatchId(i), pts, points);
       const ComponentOptics& optics = world.optics_of(PatchId(i));
+      rays.clear();
+      cosines.clear();
       for (const SurfacePoint& sp : points) {
         const double c = dot(sp.normal, sun);
         // No ray from the inside of a closed solid: the sun entering an open end is left out (a soil's
         // black back, lit on a slope, still absorbs its share).
         if (c == 0 || (c < 0 && optics.back_interior)) continue;
-        ++rays;
         // The sun deposited here is what the scene's realisation of a stochastic surface at the point
         // intercepts (a porous facet's gap field), so that it is the light passing the point misses.
-        Ray to_sun = Ray::leaving(sp, sun);
-        to_sun.realised_origin = true;
-        if (caster.occluded(to_sun)) continue;
+        rays.push_back(Ray::leaving(sp, sun));
+        rays.back().realised_origin = true;
+        cosines.push_back(c);
+      }
+      // Together: parallel rays from one patch (RayCaster::occluded on a batch).
+      caster.occluded(rays, std::span<std::uint8_t>(blocked.data(), rays.size()));
+      int lit = 0;
+      double cf = 0, cb = 0;
+      for (std::size_t q = 0; q < rays.size(); ++q) {
+        if (blocked[q]) continue;
         ++lit;
-        (c > 0 ? cf : cb) += std::abs(c);
+        (cosines[q] > 0 ? cf : cb) += std::abs(cosines[q]);
       }
       d.sunlit[i] = float(double(lit) / m);
       d.cos_front[i] = cf / m;
       d.cos_back[i] = cb / m;
-      cast += std::uint64_t(rays);
+      cast += std::uint64_t(rays.size());
     }
     if (progress) progress->add(std::uint64_t(end - begin) * m);
   });

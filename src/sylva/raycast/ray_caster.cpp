@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -60,44 +61,107 @@ class PeriodicRayCaster final : public RayCaster {
     return blocked;
   }
 
- private:
-  // Calls segment(origin, tfar, exclusion, distance so far, wraps) for each straight piece of the ray
-  // until it returns true (a hit); otherwise sets how the ray ended in `end`.
-  template <typename Segment>
-  void walk(const Ray& ray, Segment&& segment, Hit& end) const {
-    const Vec3& d = ray.direction;
-    Vec3 o = ray.origin;
-    Exclusion ex{ray.exclude_patch, ray.exclude_triangle, ray.exclude_dx, ray.exclude_dy};
-    end.kind = HitKind::none;
-    if (!m_options.periodic) {
-      if (!segment(o, ray.tmax, ex, 0.0, 0u)) end.kind = ray.tmax < inf ? HitKind::none : (d.z >= 0 ? HitKind::sky : HitKind::bottom);
-      return;
+  // The rays' first segments in the tile go to the back end in packets of consecutive rays with the same
+  // exclusion (one patch's rays toward the sun); a ray that crosses a wall unblocked is walked on its own
+  // from its start. The same answers as one ray at a time, up to the back end's packet arithmetic.
+  void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override {
+    if (!m_options.periodic) return RayCaster::occluded(rays, blocked);
+    SYLVA_CHECK(rays.size() == blocked.size(), "{} rays but {} results", rays.size(), blocked.size());
+    std::array<Segment, SegmentCaster::kPacket> segments;
+    std::array<std::size_t, SegmentCaster::kPacket> index;
+    std::array<bool, SegmentCaster::kPacket> whole;  // the first segment is all of the ray that is left
+    std::array<std::uint8_t, SegmentCaster::kPacket> out;
+    std::size_t n = 0;
+    Exclusion shared;
+    const auto flush = [&] {
+      m_backend->occluded(std::span<const Segment>(segments.data(), n), shared, std::span<std::uint8_t>(out.data(), n));
+      for (std::size_t q = 0; q < n; ++q)
+        blocked[index[q]] = out[q] ? 1 : (whole[q] ? 0 : (occluded(rays[index[q]]) ? 1 : 0));
+      n = 0;
+    };
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Ray& ray = rays[i];
+      Vec3 o;
+      Exclusion ex;
+      double t_acc = 0;
+      Hit end;
+      blocked[i] = 0;
+      if (!enter(ray, o, ex, t_acc, end)) continue;
+      const TileExit exit = exit_from(o, ray.direction);
+      const double left = ray.tmax - t_acc;
+      if (n == SegmentCaster::kPacket || (n > 0 && !(ex == shared))) flush();
+      shared = ex;
+      segments[n] = Segment{o, ray.direction, std::min(exit.t, left)};
+      index[n] = i;
+      whole[n] = left <= exit.t || exit.ends;
+      ++n;
     }
-    double t_acc = 0;
-    // Into the slab of the scene's heights.
+    if (n > 0) flush();
+  }
+
+ private:
+  // Where a ray inside the tile's column leaves it: t along d, and whether that ends the ray (through the top
+  // or the bottom of the slab, or never: a ray parallel to every wall) rather than crossing a wall.
+  struct TileExit {
+    double t, tx, ty;
+    bool ends;
+  };
+  TileExit exit_from(const Vec3& o, const Vec3& d) const {
+    const double tx = d.x > 0 ? (m_tile.x1 - o.x) / d.x : (d.x < 0 ? (m_tile.x0 - o.x) / d.x : inf);
+    const double ty = d.y > 0 ? (m_tile.y1 - o.y) / d.y : (d.y < 0 ? (m_tile.y0 - o.y) / d.y : inf);
+    const double tz = d.z > 0 ? (m_zhi - o.z) / d.z : (d.z < 0 ? (m_zlo - o.z) / d.z : inf);
+    const double t = std::max(0.0, std::min({tx, ty, tz}));
+    return {t, tx, ty, t == tz || !std::isfinite(t)};
+  }
+
+  // The periodic ray's start: moved along its direction into the slab of the scene's heights and into the
+  // tile, the instance of the origin's primitive moved by the same whole tiles (o, ex, t_acc). False when
+  // the ray ends first (how: end.kind).
+  bool enter(const Ray& ray, Vec3& o, Exclusion& ex, double& t_acc, Hit& end) const {
+    const Vec3& d = ray.direction;
+    o = ray.origin;
+    ex = Exclusion{ray.exclude_patch, ray.exclude_triangle, ray.exclude_dx, ray.exclude_dy};
+    end.kind = HitKind::none;
+    t_acc = 0;
     if (o.z > m_zhi) {
-      if (d.z >= 0) { end.kind = HitKind::sky; return; }
+      if (d.z >= 0) { end.kind = HitKind::sky; return false; }
       t_acc = (m_zhi - o.z) / d.z;
     } else if (o.z < m_zlo) {
-      if (d.z <= 0) { end.kind = HitKind::bottom; return; }
+      if (d.z <= 0) { end.kind = HitKind::bottom; return false; }
       t_acc = (m_zlo - o.z) / d.z;
     }
-    if (t_acc > ray.tmax) return;
+    if (t_acc > ray.tmax) return false;
     o = o + d * t_acc;
-    // Into the tile: the instance of the origin's primitive moves by the same whole tiles.
     const Vec3 w = m_tile.wrap(o);
     ex.dx += int(std::lround((w.x - o.x) / m_tile.size_x()));
     ex.dy += int(std::lround((w.y - o.y) / m_tile.size_y()));
     o = w;
+    return true;
+  }
+
+  // Calls segment(origin, tfar, exclusion, distance so far, wraps) for each straight piece of the ray
+  // until it returns true (a hit); otherwise sets how the ray ended in `end`.
+  template <typename SegmentFn>
+  void walk(const Ray& ray, SegmentFn&& segment, Hit& end) const {
+    const Vec3& d = ray.direction;
+    Vec3 o;
+    Exclusion ex;
+    double t_acc = 0;
+    if (!m_options.periodic) {
+      ex = Exclusion{ray.exclude_patch, ray.exclude_triangle, ray.exclude_dx, ray.exclude_dy};
+      end.kind = HitKind::none;
+      if (!segment(ray.origin, ray.tmax, ex, 0.0, 0u))
+        end.kind = ray.tmax < inf ? HitKind::none : (d.z >= 0 ? HitKind::sky : HitKind::bottom);
+      return;
+    }
+    if (!enter(ray, o, ex, t_acc, end)) return;
     for (std::uint32_t wraps = 0;; ++wraps) {
-      const double tx = d.x > 0 ? (m_tile.x1 - o.x) / d.x : (d.x < 0 ? (m_tile.x0 - o.x) / d.x : inf);
-      const double ty = d.y > 0 ? (m_tile.y1 - o.y) / d.y : (d.y < 0 ? (m_tile.y0 - o.y) / d.y : inf);
-      const double tz = d.z > 0 ? (m_zhi - o.z) / d.z : (d.z < 0 ? (m_zlo - o.z) / d.z : inf);
-      const double texit = std::max(0.0, std::min({tx, ty, tz}));
+      const TileExit exit = exit_from(o, d);
+      const double texit = exit.t, tx = exit.tx, ty = exit.ty;
       const double left = ray.tmax - t_acc;
       if (segment(o, std::min(texit, left), ex, t_acc, wraps)) return;
       if (left <= texit) { end.kind = HitKind::none; end.wraps = wraps; return; }
-      if (texit == tz || !std::isfinite(texit)) {
+      if (exit.ends) {
         end.kind = !std::isfinite(texit) ? HitKind::lost : (d.z > 0 ? HitKind::sky : HitKind::bottom);
         end.wraps = wraps;
         return;

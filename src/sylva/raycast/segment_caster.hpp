@@ -3,6 +3,7 @@
 // The periodic logic (raycast/ray_caster.cpp) is written once on top of it.
 
 #include <cstdint>
+#include <span>
 
 #include <sylva/core/vec.hpp>
 #include <sylva/scene/patch.hpp>
@@ -15,6 +16,13 @@ struct Exclusion {
   PatchId patch = no_patch;
   std::uint32_t triangle = no_index;
   int dx = 0, dy = 0;
+  bool operator==(const Exclusion&) const = default;
+};
+
+// One straight piece of a ray, for the batch queries: from origin along dir (unit) to tfar, m.
+struct Segment {
+  Vec3 origin, dir;
+  double tfar = 0;
 };
 
 struct SegmentHit {
@@ -32,6 +40,14 @@ class SegmentCaster {
   // Closest hit with t in [0, tfar]; false if none.
   virtual bool intersect(const Vec3& origin, const Vec3& dir, double tfar, const Exclusion& ex, SegmentHit& hit) const = 0;
   virtual bool occluded(const Vec3& origin, const Vec3& dir, double tfar, const Exclusion& ex) const = 0;
+  // At most kPacket segments that share one exclusion, traced together (rays from one patch toward the
+  // sun: near each other and parallel, they meet the same nodes): blocked[i] 1 when segment i is occluded.
+  // The default asks one at a time.
+  static constexpr std::size_t kPacket = 16;
+  virtual void occluded(std::span<const Segment> segments, const Exclusion& ex, std::span<std::uint8_t> blocked) const {
+    for (std::size_t i = 0; i < segments.size(); ++i)
+      blocked[i] = occluded(segments[i].origin, segments[i].dir, segments[i].tfar, ex) ? 1 : 0;
+  }
   virtual std::size_t primitive_count() const = 0;
   // Bytes the back end holds for its acceleration structures and geometry copies (0 if unknown).
   virtual std::size_t memory_bytes() const { return 0; }

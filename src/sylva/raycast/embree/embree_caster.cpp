@@ -228,6 +228,36 @@ struct Caster final : SegmentCaster {
     return rh.ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
   }
 
+  void occluded(std::span<const Segment> segments, const Exclusion& ex, std::span<std::uint8_t> blocked) const override {
+    SYLVA_CHECK(segments.size() <= kPacket && blocked.size() == segments.size(), "{} segments, {} results in a packet of {}",
+                segments.size(), blocked.size(), kPacket);
+    Context ctx;
+    init_context(ctx, ex);
+    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRay16 rays;
+    alignas(64) int valid[kPacket];
+    for (std::size_t i = 0; i < kPacket; ++i) {
+      const bool used = i < segments.size();
+      valid[i] = used ? -1 : 0;
+      const Segment& s = segments[used ? i : 0];
+      const RTCRay one = make_ray(s.origin, s.dir, s.tfar).ray;
+      rays.org_x[i] = one.org_x;
+      rays.org_y[i] = one.org_y;
+      rays.org_z[i] = one.org_z;
+      rays.dir_x[i] = one.dir_x;
+      rays.dir_y[i] = one.dir_y;
+      rays.dir_z[i] = one.dir_z;
+      rays.tnear[i] = one.tnear;
+      rays.tfar[i] = one.tfar;
+      rays.time[i] = one.time;
+      rays.mask[i] = one.mask;
+      rays.id[i] = one.id;
+      rays.flags[i] = one.flags;
+    }
+    rtcOccluded16(valid, scene, &ctx.base, &rays);
+    for (std::size_t i = 0; i < segments.size(); ++i) blocked[i] = rays.tfar[i] < 0.0f ? 1 : 0;
+  }
+
   std::size_t primitive_count() const override { return primitives; }
   std::size_t memory_bytes() const override { return std::size_t(std::max<std::int64_t>(0, embree_bytes.load())); }
 };

@@ -290,7 +290,8 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   const Illumination& light = x.world.light();
   j["light"] = {{"sun_zenith_deg", light.sun_zenith_deg}, {"sun_azimuth_deg", light.sun_azimuth_deg},
                 {"diffuse_fraction", light.diffuse_fraction}};
-  j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors}, {"sunlit", r.seconds_sun},
+  j["timing_s"] = {{"scene", res.seconds_scene}, {"form_factors", r.seconds_form_factors},
+                   {"form_factor_inversion", r.seconds_inversion}, {"sunlit", r.seconds_sun},
                    {"iteration", r.seconds_iteration}, {"brf", res.primary().seconds_brf}, {"total", res.seconds_total}};
   // What the run held, against the estimate printed before it started (per rank over several ranks): the
   // process's peak resident memory so far, and Embree's own count of its structures.

@@ -56,6 +56,7 @@ void add_report(RadiosityReport& sum, const RadiosityReport& r) {
   sum.sun_rays += r.sun_rays;
   sum.form_factor_bytes = std::max(sum.form_factor_bytes, r.form_factor_bytes);
   sum.seconds_form_factors += r.seconds_form_factors;
+  sum.seconds_inversion += r.seconds_inversion;
   sum.seconds_sun += r.seconds_sun;
   sum.seconds_iteration += r.seconds_iteration;
 }

@@ -30,6 +30,7 @@ struct RadiosityReport {
   std::uint64_t buried_rays = 0;
   std::size_t form_factor_bytes = 0;  // hit lists, or the dense matrix
   double seconds_form_factors = 0, seconds_sun = 0, seconds_iteration = 0;
+  double seconds_inversion = 0;  // of seconds_form_factors: the rays' targets made per-receiver lists
   // Over several ranks (docs/distributed.md): how many, and the bytes this rank received from the others
   // while building the hit lists and over all orders (with the final solution). form_factor_bytes is this
   // rank's.

@@ -399,6 +399,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   rep.sun_rays = sun.rays;
   rep.form_factor_bytes = ff.memory_bytes();
   rep.seconds_form_factors = m_seconds_ff;
+  rep.seconds_inversion = ff.seconds_inversion();
   rep.seconds_sun = m_cache->seconds_sun();
   rep.exchanged_bytes_form_factors = ff.exchanged_bytes();
 

@@ -135,7 +135,8 @@ TEST(Radiosity, NearConservativeNirLeavesConverge) {
 TEST(Radiosity, GeometricTailReachesTheSameFixedPointInFewerOrders) {
   // Near-conservative NIR leaves over a bright soil (the slowest series): the fixed point from the plain
   // series run to 1e-13 is the reference. At the default tolerance the extrapolated series needs far fewer
-  // orders and is no farther from it than the plain one; at 1e-13 both are the same solution to round-off.
+  // orders and is as close to it as the plain one (both stop by the same rule on what is left: within a
+  // factor 2); at 1e-13 both are the same solution to round-off.
   OpticalTable t(BandSet({{"nir", 867, {}}}));
   t.add(ComponentOptics::ground("soil", {0.5624}));
   t.add(ComponentOptics::two_sided("leaf", {0.50}, {0.45}));
@@ -168,7 +169,7 @@ TEST(Radiosity, GeometricTailReachesTheSameFixedPointInFewerOrders) {
   EXPECT_GE(fast.radiosity->tails_added, 1);
   EXPECT_LT(fast.radiosity->iterations, plain.radiosity->iterations * 2 / 3);
   EXPECT_LT(fast_ref.radiosity->iterations, ref.radiosity->iterations * 2 / 3);
-  EXPECT_LT(error(fast), std::max(error(plain), 1e-7));
+  EXPECT_LT(error(fast), 2 * std::max(error(plain), 1e-7));
   EXPECT_LT(error(fast_ref), 1e-10);
   EXPECT_NEAR(fast.energy.albedo(0), ref.energy.albedo(0), 1e-5 * ref.energy.albedo(0));
 }

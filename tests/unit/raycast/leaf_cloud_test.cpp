@@ -195,3 +195,41 @@ TEST(LeafCloud, ALeafHundredsOfTilesWideIsAnInputError) {
         << e.what();
   }
 }
+
+TEST(LeafCloud, RaysLeavingDiscsFarFromTheOriginMissTheirOwnDiscAtEveryAngle) {
+  // On a tile 270 m from the origin, where a float coordinate's last place is 30 um, a ray leaving a disc in
+  // a direction down to a thousandth of a radian from its plane, on either side, never meets its own disc
+  // before it wraps, and a neighbour 1 cm away along the normal is found at its distance.
+  Scene s;
+  s.set_tile(Tile{264, 270, 264, 270});
+  const ComponentId leaf = s.add_component("leaf");
+  Rng rng(29, 0);
+  std::vector<PatchId> lone;
+  for (int i = 0; i < 400; ++i) {
+    const Vec3 c{264 + 6 * rng.uniform(), 264 + 6 * rng.uniform(), 1 + 4 * rng.uniform()};
+    lone.push_back(s.add_disc(c, sample_uniform_sphere(rng.uniform(), rng.uniform()), 0.05, leaf));
+  }
+  // Two parallel discs 1 cm apart.
+  const PatchId below = s.add_disc({267, 267, 0.50}, {0, 0, 1}, 0.05, leaf), above = s.add_disc({267, 267, 0.51}, {0, 0, 1}, 0.05, leaf);
+  const auto caster = make_ray_caster(s);
+  int checked = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const PatchId from = lone[std::size_t(i) % lone.size()];
+    const SurfacePoint sp = s.sample_point(from, rng.uniform(), rng.uniform());
+    // Elevation above the plane from 1e-3 rad to 90 degrees, on either side.
+    const double elev = std::exp(std::log(1e-3) * rng.uniform()), az = 2 * M_PI * rng.uniform();
+    const Frame f = Frame::from_normal(i % 2 ? sp.normal : -sp.normal);
+    const Vec3 dir = f.to_world({std::cos(elev) * std::cos(az), std::cos(elev) * std::sin(az), std::sin(elev)});
+    const Ray r = Ray::leaving(sp, dir);
+    const Hit h = caster->intersect(r);
+    if (h.hit() && h.wraps == 0) ASSERT_NE(h.patch, from) << i << " elevation " << elev;
+    if (!caster->occluded(r)) ASSERT_FALSE(h.hit() && h.distance < r.tmax) << i;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 40000);
+  const SurfacePoint up = s.sample_point(below, 0.3, 0.6);
+  const Hit h = caster->intersect(Ray::leaving(up, {0, 0, 1}));
+  ASSERT_TRUE(h.hit());
+  EXPECT_EQ(h.patch, above);
+  EXPECT_NEAR(h.distance, 0.01, 1e-5);
+}

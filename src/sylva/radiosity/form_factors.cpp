@@ -218,20 +218,21 @@ void targets_to_slots(UninitVector<std::uint32_t>& targets, const std::vector<st
 }
 
 // Per-receiver coded lists of the sources of `targets` (K slots per slot; slots without rays skipped),
-// sources in increasing order. The receivers are split into ranges, one task each: every task reads all the
-// targets (a stream) and counts and places only its own receivers' rays (the random writes), so the result
-// does not depend on the threads. The receivers are placed in batches of at most a 16th of the rays (and at
-// least 2^24), each coded before the next, so that beside the targets only one batch's sources are held in
-// four bytes. The targets are gone on return.
+// sources in increasing order, coded as they are met: the targets are read in source order, so each
+// receiver's sources come in increasing order, each a step from the one before. Two scans of the targets:
+// the units of each list (so that each has its exact place), then the code. The receivers are split into
+// ranges, one task each: every task reads all the targets (a stream) and codes only its own receivers' rays
+// (the random writes), so the result does not depend on the threads. The targets are gone on return.
 void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std::uint16_t>& rays, int k,
                     std::vector<std::uint64_t>& offsets, UninitVector<std::uint16_t>& lists) {
   const std::size_t slots = rays.size();
   const std::size_t parts = std::min<std::size_t>(slots, std::size_t(std::max(1, thread_count())));
-  // op(t, s) for every ray of slot s that reached slot t in [lo, hi), each task over its range of receivers.
-  const auto for_each_ray = [&](std::size_t lo, std::size_t hi, const auto& op) {
+  // op(t, s) for every ray of slot s that reached slot t, in increasing s for each t, each task over its
+  // range of receivers.
+  const auto for_each_ray = [&](const auto& op) {
     parallel_for_chunks(parts, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
       for (std::size_t part = begin; part < end; ++part) {
-        const std::size_t r_lo = lo + (hi - lo) * part / parts, r_hi = lo + (hi - lo) * (part + 1) / parts;
+        const std::size_t r_lo = slots * part / parts, r_hi = slots * (part + 1) / parts;
         for (std::size_t s = 0; s < slots; ++s) {
           if (!rays[s]) continue;
           for (int r = 0; r < k; ++r) {
@@ -242,25 +243,28 @@ void invert_targets(UninitVector<std::uint32_t>& targets, const std::vector<std:
       }
     });
   };
-  std::vector<std::uint64_t> first(slots + 1, 0);
-  for_each_ray(0, slots, [&](std::uint32_t t, std::size_t) { ++first[t + 1]; });
-  for (std::size_t s = 0; s < slots; ++s) first[s + 1] += first[s];
-  const std::uint64_t entries = first[slots];
-  const std::uint64_t batch = std::max<std::uint64_t>(entries / 16, std::uint64_t(1) << 24);
+  // The step that codes source s of receiver t after its source `last` (none: its first).
+  constexpr std::uint32_t none = 0xFFFFFFFFu;
+  const auto step = [](std::uint32_t t, std::uint32_t last, std::size_t s) {
+    return last == none ? zigzag(std::int64_t(s) - std::int64_t(t)) : std::uint64_t(s - last);
+  };
+  std::vector<std::uint32_t> last(slots, none);
   offsets.assign(slots + 1, 0);
-  reserve_lists(lists, entries);
-  std::uint64_t at = 0;
-  UninitVector<std::uint32_t> sources;
-  for (std::size_t lo = 0; lo < slots;) {
-    const auto limit = std::upper_bound(first.begin() + std::ptrdiff_t(lo) + 1, first.end(), first[lo] + batch);
-    const std::size_t hi = std::max(lo + 1, std::size_t(limit - first.begin()) - 1);
-    sources.resize(first[hi] - first[lo]);
-    std::vector<std::uint64_t> fill(first.begin() + std::ptrdiff_t(lo), first.begin() + std::ptrdiff_t(hi));
-    for_each_ray(lo, hi, [&](std::uint32_t t, std::size_t s) { sources[fill[t - lo]++ - first[lo]] = std::uint32_t(s); });
-    at = code_lists(lo, hi, 0, first, sources.data(), at, offsets, lists);
-    lo = hi;
-  }
-  lists.resize(at);
+  for_each_ray([&](std::uint32_t t, std::size_t s) {
+    offsets[t + 1] += step_units(step(t, last[t], s));
+    last[t] = std::uint32_t(s);
+  });
+  for (std::size_t t = 0; t < slots; ++t) offsets[t + 1] += offsets[t];
+  UninitVector<std::uint16_t>().swap(lists);
+  lists.resize(offsets[slots]);
+  // Each list written from its start, offsets[t] its write position (then its end, and offsets[t + 1]).
+  std::fill(last.begin(), last.end(), none);
+  for_each_ray([&](std::uint32_t t, std::size_t s) {
+    offsets[t] = std::uint64_t(put_step(step(t, last[t], s), lists.data() + offsets[t]) - lists.data());
+    last[t] = std::uint32_t(s);
+  });
+  for (std::size_t t = slots; t > 0; --t) offsets[t] = offsets[t - 1];
+  offsets[0] = 0;
   UninitVector<std::uint32_t>().swap(targets);
 }
 

@@ -132,6 +132,8 @@ class PeriodicRayCaster final : public RayCaster {
     }
     if (t_acc > ray.tmax) return false;
     o = o + d * t_acc;
+    // A ray from a patch starts inside the tile: as it is (wrapping would round it).
+    if (o.x >= m_tile.x0 && o.x < m_tile.x1 && o.y >= m_tile.y0 && o.y < m_tile.y1) return true;
     const Vec3 w = m_tile.wrap(o);
     ex.dx += int(std::lround((w.x - o.x) / m_tile.size_x()));
     ex.dy += int(std::lround((w.y - o.y) / m_tile.size_y()));

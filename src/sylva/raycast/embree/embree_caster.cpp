@@ -32,6 +32,9 @@ struct Instance {
   std::int16_t dx, dy;
   bool copy;
   std::uint32_t first_triangle = 0;  // a copy's: its group's first prototype triangle
+  // A leaf cloud's whose discs' patches are consecutive (as Scene::add_disc_cloud makes them): the patch of
+  // its primitive i is first_patch + i, with no read of the per-disc table. Else no_patch.
+  PatchId first_patch = no_patch;
 };
 
 // The excluded image of a patch in the terms the filter meets a hit in: a disc, or a range of triangles
@@ -91,6 +94,7 @@ struct Caster final : SegmentCaster {
   struct Primitive {
     std::uint32_t disc = no_index, triangle = no_index, copy = no_index;
     int dx = 0, dy = 0;
+    PatchId patch = no_patch;  // when an instance knows it without a table (Instance::first_patch)
   };
   Primitive locate(unsigned inst, unsigned geom, unsigned prim) const {
     Primitive p;
@@ -103,6 +107,7 @@ struct Caster final : SegmentCaster {
         p.triangle = in.first_triangle + prim;
       } else {
         p.disc = in.first + prim;
+        if (in.first_patch != no_patch) p.patch = in.first_patch + prim;
       }
       return p;
     }
@@ -134,7 +139,9 @@ struct Caster final : SegmentCaster {
     dy = p.dy;
     h.disc = p.disc;
     h.triangle = p.triangle;
-    if (p.copy != no_index) {
+    if (p.patch != no_patch) {
+      h.patch = p.patch;
+    } else if (p.copy != no_index) {
       const Scene::Copy& c = source->copies()[p.copy];
       h.patch = c.first + (triangle_patch[p.triangle] - source->copy_groups()[c.group].first);
     } else {
@@ -458,6 +465,14 @@ void place_instances(Caster& c, const Tile& tile, RTCScene scene, const Mat3& ro
   if (periodic) for_each_image(tile, placed.lo, placed.hi, place);
 }
 
+// The patch of disc `first` when discs [first, first + n) have consecutive patches, else no_patch.
+PatchId consecutive_patches(const Caster& c, std::uint32_t first, std::uint32_t n) {
+  const PatchId p0 = c.disc_patch[first];
+  for (std::uint32_t j = 1; j < n; ++j)
+    if (c.disc_patch[first + j] != p0 + j) return no_patch;
+  return p0;
+}
+
 // Each instanceable cloud: one Embree scene of its leaves in its own frame, instanced at every position
 // and, in a periodic scene, at the images of the positions whose leaves cross the tile walls.
 void add_clouds(Caster& c, const Scene& s, const std::vector<std::uint8_t>& cloud_ok, bool periodic) {
@@ -490,7 +505,8 @@ void add_clouds(Caster& c, const Scene& s, const std::vector<std::uint8_t>& clou
       Bounds placed;
       placed.extend(lo + at);
       placed.extend(hi + at);
-      place_instances(c, tile, cs, Mat3{}, at, placed, periodic, {cl.first_disc + std::uint32_t(m) * cl.leaves, 0, 0, false},
+      const std::uint32_t first = cl.first_disc + std::uint32_t(m) * cl.leaves;
+      place_instances(c, tile, cs, Mat3{}, at, placed, periodic, {first, 0, 0, false, 0, consecutive_patches(c, first, cl.leaves)},
                       cl.leaves);
     }
   }

@@ -185,9 +185,9 @@ int main(int argc, char** argv) {
   std::printf("%zu patches, %zu views, %zu bands, %d threads\n", x.world.geometry().patch_count(), x.views.size(),
               x.bands.size(), thread_count());
   std::printf("scene %.1f s; form factors %.1f s (%.3g rays, hit lists %.0f MB; inversion %.1f s), sunlit %.1f s, iteration %.1f s "
-              "(%d orders, %d tails); BRF %.1f s; total %.1f s\n",
+              "(%d orders, Chebyshev rho %.3f); BRF %.1f s; total %.1f s\n",
               t_scene, rad.seconds_form_factors, double(rad.form_factor_rays), rad.form_factor_bytes / 1e6, rad.seconds_inversion,
-              rad.seconds_sun, rad.seconds_iteration, rad.iterations, rad.tails_added, run.seconds_brf, t_all);
+              rad.seconds_sun, rad.seconds_iteration, rad.iterations, rad.chebyshev_rho, run.seconds_brf, t_all);
   std::printf("largest BRF standard error %.4f; peak memory %.0f MB; estimate %.0f MB (%+.0f%%)\n", worst_se, peak / 1e6,
               e.total_bytes() / 1e6, 100.0 * (double(e.total_bytes()) / peak - 1));
   return 0;

@@ -132,20 +132,20 @@ TEST(Radiosity, NearConservativeNirLeavesConverge) {
   EXPECT_NEAR(r.energy.closure(0), 0.0, 1e-12 * r.energy.incident[0]);
 }
 
-TEST(Radiosity, GeometricTailReachesTheSameFixedPointInFewerOrders) {
+TEST(Radiosity, ChebyshevStepsReachTheSameFixedPointInFewerOrders) {
   // Near-conservative NIR leaves over a bright soil (the slowest series): the fixed point from the plain
-  // series run to 1e-13 is the reference. At the default tolerance the extrapolated series needs far fewer
+  // series run to 1e-13 is the reference. At the default tolerance the accelerated series needs far fewer
   // orders and is as close to it as the plain one (both stop by the same rule on what is left: within a
-  // factor 2); at 1e-13 both are the same solution to round-off.
+  // factor 2); at 1e-13 both are the same solution to round-off. The budget closes either way.
   OpticalTable t(BandSet({{"nir", 867, {}}}));
   t.add(ComponentOptics::ground("soil", {0.5624}));
   t.add(ComponentOptics::two_sided("leaf", {0.50}, {0.45}));
   const RadiativeScene world(canopy(4.0, 1.5), t, light(30, 0.2));
-  const auto run = [&](bool extrapolate, double tolerance) {
+  const auto run = [&](bool accelerate, double tolerance) {
     RadiosityOptions o;
     o.form_factors.rays_per_side = 16;
     o.tolerance = tolerance;
-    o.extrapolate = extrapolate;
+    o.accelerate = accelerate;
     RadiativeSolution r = RadiositySolver(o).solve(world);
     EXPECT_TRUE(r.radiosity->converged);
     EXPECT_NEAR(r.energy.closure(0), 0.0, 1e-12 * r.energy.incident[0]);
@@ -162,16 +162,20 @@ TEST(Radiosity, GeometricTailReachesTheSameFixedPointInFewerOrders) {
     }
     return worst / mean;
   };
-  std::printf("orders: plain %d, extrapolated %d (%d tails); to 1e-13: %d, %d; error %.3g, %.3g, %.3g\n",
-              plain.radiosity->iterations, fast.radiosity->iterations, fast.radiosity->tails_added,
+  std::printf("orders: plain %d, accelerated %d (rho %.4f); to 1e-13: %d, %d; error %.3g, %.3g, %.3g\n",
+              plain.radiosity->iterations, fast.radiosity->iterations, fast.radiosity->chebyshev_rho,
               ref.radiosity->iterations, fast_ref.radiosity->iterations, error(plain), error(fast), error(fast_ref));
-  EXPECT_EQ(plain.radiosity->tails_added, 0);
-  EXPECT_GE(fast.radiosity->tails_added, 1);
-  EXPECT_LT(fast.radiosity->iterations, plain.radiosity->iterations * 2 / 3);
-  EXPECT_LT(fast_ref.radiosity->iterations, ref.radiosity->iterations * 2 / 3);
+  EXPECT_EQ(plain.radiosity->chebyshev_rho, 0.0);
+  EXPECT_GT(fast.radiosity->chebyshev_rho, 0.8);
+  EXPECT_LT(fast.radiosity->chebyshev_rho, 1.0);
+  EXPECT_LT(fast.radiosity->iterations, plain.radiosity->iterations / 2);
+  EXPECT_LT(fast_ref.radiosity->iterations, ref.radiosity->iterations / 2);
   EXPECT_LT(error(fast), 2 * std::max(error(plain), 1e-7));
   EXPECT_LT(error(fast_ref), 1e-10);
   EXPECT_NEAR(fast.energy.albedo(0), ref.energy.albedo(0), 1e-5 * ref.energy.albedo(0));
+  // The irradiance agrees too (each order's transport added to it, the exitance its scattering).
+  for (std::size_t i = 0; i < ref.irradiance.size(); ++i)
+    ASSERT_NEAR(fast_ref.irradiance[i], ref.irradiance[i], 1e-9 * (ref.irradiance[i] + 1e-3)) << i;
 }
 
 TEST(Radiosity, EachBandStopsOnItsOwnAndIsWhatItsSolveAloneGives) {
@@ -217,7 +221,9 @@ TEST(Radiosity, EachBandStopsOnItsOwnAndIsWhatItsSolveAloneGives) {
     for (auto field : {&EnergyBudget::reflected, &EnergyBudget::lost, &EnergyBudget::unconverged, &EnergyBudget::incident})
       EXPECT_EQ((both.energy.*field)[k], (a.energy.*field)[0]) << k;
     EXPECT_NEAR(both.energy.closure(k), 0.0, 1e-12 * both.energy.incident[k]) << k;
-    EXPECT_GT(both.energy.unconverged[k], 0.0) << k;
+    // What the last order would send out: small, of either sign once the steps are accelerated.
+    EXPECT_NE(both.energy.unconverged[k], 0.0) << k;
+    EXPECT_LT(std::abs(both.energy.unconverged[k]), 1e-5 * both.energy.incident[k]) << k;
   }
 }
 

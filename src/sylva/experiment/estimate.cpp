@@ -64,12 +64,13 @@ struct RadiosityPeak {
 // A radiosity run (radiosity/solver.hpp, replicates.hpp) passes through three phases, and the last replicate's
 // are the largest. Per replicate (each with its share of the rays per side):
 // - its form factors are built: a 4-byte target per emitted ray while casting, then the delta-coded lists
-//   beside them (counted as if every ray reached a side: an upper bound) and one batch of receivers' sources
-//   in four bytes while they are coded (FormFactors::build), and per slot its offsets and counts. Over N ranks
+//   beside them (counted as if every ray reached a side: an upper bound) and each receiver's last source in
+//   four bytes while they are coded (FormFactors::build), and per slot its offsets and counts. Over N ranks
 //   a rank casts its 1/N of the rays and keeps the lists of its 1/N of the receivers, but while they are
 //   exchanged it holds its rays as (receiver, source) pairs both sent and received: 16 bytes a ray.
 // - it iterates over its lists with four per-side arrays of doubles (irradiance, exitance, the order's
-//   exitance and its flux; over several ranks every rank holds them whole, and one more to share them).
+//   exitance and its flux; over several ranks every rank holds them whole, and one more to share them), and
+//   the last step in floats when the series is accelerated.
 // - at the end, the solution's four (with E_dir and B1), and with R >= 2 replicates each one's exitance and
 //   B1 for the BRF; the lists are released unless the run keeps them (a sweep).
 // Between replicates the sum's irradiance and each earlier replicate's exitance are held (the mean exitance is
@@ -83,14 +84,14 @@ RadiosityPeak radiosity_peak(const Experiment& x, std::uint64_t k, std::uint64_t
   const std::uint64_t replicates = std::uint64_t(x.replicates);
   const std::uint64_t r_n = std::uint64_t(ranks().size());
   const std::uint64_t rays = (emitting * k + r_n - 1) / r_n, target = sizeof(std::uint32_t);
-  const std::uint64_t batch = std::min(rays, std::max(rays / 16, std::uint64_t(1) << 24));
-  const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * target + batch * target;
+  const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * target + sides * sizeof(std::uint32_t);
   const std::uint64_t lists = rays * coded_bytes_per_ray / 100 + sides * (sizeof(std::uint64_t) + 4 * sizeof(std::uint16_t));
   const std::uint64_t slots = patches * 2 * sizeof(std::uint32_t);  // the spatial order's maps
   const std::uint64_t earlier_lists = x.radiosity.keep_form_factors ? (replicates - 1) * lists : 0;
   const std::uint64_t held = (replicates > 1 ? replicates : 0) * array;  // the sum's irradiance, R - 1 exitances
   const std::uint64_t sunlit = replicates * patches * (sizeof(float) + 2 * sizeof(double));
-  const std::uint64_t iteration = (4 + (r_n > 1 ? 1 : 0)) * array + patches * sizeof(double);  // and the areas
+  const std::uint64_t iteration =
+      (4 + (r_n > 1 ? 1 : 0)) * array + (x.radiosity.accelerate ? array / 2 : 0) + patches * sizeof(double);  // and the areas
   const std::uint64_t end = (replicates > 1 ? 4 + 2 * replicates : 4) * array;
   const RadiosityPeak phases[] = {
       {earlier_lists + lists + build + slots, held + sunlit},

@@ -193,7 +193,7 @@ void read_solvers(YamlMap& top, Experiment& x) {
     x.radiosity.sun_samples = int(r.get_number_or("sun_samples", 64, 1, 1 << 20));
     x.radiosity.tolerance = r.get_number_or("tolerance", 1e-6, 1e-12, 0.1);
     x.radiosity.max_iterations = int(r.get_number_or("max_iterations", 10000, 1, 1e7));
-    x.radiosity.extrapolate = r.get_or<bool>("extrapolate", true);
+    x.radiosity.accelerate = r.get_or<bool>("accelerate", true);
     x.replicates = int(r.get_number_or("replicates", 2, 1, 64));
     const std::string size = r.has("element_size") ? r.get<std::string>("element_size") : "auto";
     if (size == "off") x.element_size = 0;

@@ -281,7 +281,7 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   if (res.primary().solution.radiosity)
     j["radiosity"] = {{"replicates", x.replicates}, {"rays_per_side", r.rays_per_side}, {"form_factor_rays", r.form_factor_rays},
                       {"buried_rays", r.buried_rays}, {"sun_rays", r.sun_rays}, {"iterations", r.iterations},
-                      {"extrapolate", x.radiosity.extrapolate}, {"tails_added", r.tails_added}, {"converged", r.converged},
+                      {"accelerate", x.radiosity.accelerate}, {"chebyshev_rho", r.chebyshev_rho}, {"converged", r.converged},
                       {"residual", r.residual}, {"form_factor_bytes", r.form_factor_bytes},
                       {"exchanged_bytes", {{"form_factors", r.exchanged_bytes_form_factors}, {"iteration", r.exchanged_bytes_iteration}}}};
   j["sensor"] = {{"projection", x.sensor.projection == Projection::orthographic ? "orthographic" : "perspective"},

@@ -12,7 +12,7 @@ struct EnergyBudget {
   std::vector<double> incident;          // what the patches receive from the sources (sun and sky)
   std::vector<double> reflected;         // scattered out through the top, to the sky
   std::vector<double> lost;              // left through the bottom of the scene (no ground below)
-  std::vector<double> unconverged;       // not followed further: the last order's emission, or cut paths
+  std::vector<double> unconverged;       // not followed further: the last residual's emission (either sign with Chebyshev steps), or cut paths
   std::vector<std::vector<double>> absorbed;  // [component][band]
   std::vector<std::string> components;
   // Monte Carlo solvers (photon tracing): standard errors of albedo(b) and absorbed_fraction(c, b).

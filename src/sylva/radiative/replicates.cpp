@@ -47,7 +47,7 @@ void add_direct_fields(RadiativeSolution& sum, const RadiativeSolution& r) {
 void add_report(RadiosityReport& sum, const RadiosityReport& r) {
   sum.rays_per_side += r.rays_per_side;
   sum.iterations = std::max(sum.iterations, r.iterations);
-  sum.tails_added = std::max(sum.tails_added, r.tails_added);
+  sum.chebyshev_rho = std::max(sum.chebyshev_rho, r.chebyshev_rho);
   sum.converged = sum.converged && r.converged;
   for (std::size_t b = 0; b < sum.residual.size() && b < r.residual.size(); ++b)
     sum.residual[b] = std::max(sum.residual[b], r.residual[b]);

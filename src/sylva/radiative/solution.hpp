@@ -22,7 +22,7 @@ namespace sylva {
 struct RadiosityReport {
   int rays_per_side = 0;            // K, as rounded up to the stratification grid
   int iterations = 0;               // orders of scattering summed (dense: sweeps)
-  int tails_added = 0;              // orders that added their band's geometric tail (RadiosityOptions::extrapolate)
+  double chebyshev_rho = 0;          // the largest spectral radius a band's Chebyshev steps used; 0: none did
   std::vector<double> residual;     // last relative change of total exitance, per band
   bool converged = false;
   std::uint64_t form_factor_rays = 0, sun_rays = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -19,35 +20,52 @@ namespace {
 using radiosity_detail::Clock;
 using radiosity_detail::seconds_since;
 
-// Recognises when a band's orders have become geometric, dB_(k+1) = lambda dB_k: the series' slowest mode
-// alone is left. Its tail from order k is then dB_k / (1 - lambda), which the iteration adds at once (an
-// overshoot); the next order subtracts lambda times what that sent (scatter(transport(c dB_k)) - lambda c dB_k,
-// c = 1 / (1 - lambda)), which is exactly the Neumann series of what is left: the fixed point is the same, only
-// the orders to it are fewer, and every flux still goes out along the rays (the budget is unchanged). lambda is
-// taken when the ratio of successive orders, sum(A |dB|), has changed by less than 1e-3 (1 - lambda) over the
-// last two orders and the signed sums sum(A dB) give the same ratio (one mode of one sign). After an overshoot
-// the orders are the remainder's, so it waits for three more before the next.
-class GeometricTail {
+// The Chebyshev acceleration of one band's series (Golub and Varga's semi-iterative method). The plain
+// series x_(m+1) = x_m + r_m (r the residual: what the next order adds) converges as the spectral radius rho
+// of the one-order transport T; the steps d_(m+1) = w_(m+1) r_m + (w_(m+1) - 1) d_m, with w_1 = 1,
+// w_2 = 1 / (1 - rho^2 / 2), w_(m+1) = 1 / (1 - rho^2 w_m / 4), make the error after m steps the Chebyshev
+// polynomial of degree m on [-rho, rho] that is 1 at 1: it shrinks about rho / (1 + sqrt(1 - rho^2)) a step
+// (0.45 for rho = 0.74) instead of rho. The residual follows as r_(m+1) = r_m - d_(m+1) + T d_(m+1): one
+// transport a step, as before, and every flux still goes out along the rays (the budget is unchanged).
+// rho is read from the plain orders: the ratio of successive orders' sum(A |r|) rises to it; once its rise has
+// slowed to 5% of (1 - ratio) an order and the signed sums give the same ratio (one mode of one sign), the
+// ratio's limit is extrapolated (Aitken) and raised by a tenth of what is left to 1, since the polynomial
+// damps what lies inside [-rho, rho] and only slowly what lies beyond. A band whose limit is below 0.5 stays
+// plain.
+class ChebyshevSteps {
  public:
-  // This band's sums over the order's exitance: signed and absolute. Returns lambda when the tail is to be
-  // added at this order, else 0.
-  double observe(double signed_sum, double abs_sum) {
+  // This band's sums over the order's residual, signed and absolute; returns w for its step.
+  double next(double signed_sum, double abs_sum) {
+    if (m_rho > 0) return m_w = m_step++ == 0 ? 1.0 : 1.0 / (1.0 - m_rho * m_rho * (m_step == 2 ? 0.5 : 0.25 * m_w));
     const double ratio = m_abs > 0 ? abs_sum / m_abs : 0.0, signed_ratio = m_signed != 0 ? signed_sum / m_signed : 0.0;
-    const double before = m_ratio;
+    const double rise = ratio - m_ratio[1], before = m_ratio[1] - m_ratio[0];
     m_abs = abs_sum;
     m_signed = signed_sum;
-    m_ratio = ratio;
-    if (++m_seen < 3 || !(ratio > 0 && ratio < kLargest)) return 0.0;
-    const double close = 1e-3 * (1 - ratio);
-    if (std::abs(ratio - before) > close || std::abs(signed_ratio - ratio) > close) return 0.0;
-    *this = GeometricTail();
-    return ratio;
+    m_ratio[0] = m_ratio[1];
+    m_ratio[1] = ratio;
+    if (++m_seen < 4 || !(ratio > 0 && ratio < kLargest)) return 1.0;
+    const double settled = 0.05 * (1 - ratio);
+    if (std::abs(rise) > settled || std::abs(signed_ratio - ratio) > settled) return 1.0;
+    const double limit = before > rise && rise > 0 ? ratio + rise * rise / (before - rise) : ratio;
+    if (limit < kSmallest) {  // a fast series: plain orders to the end
+      m_seen = std::numeric_limits<int>::min();
+      return 1.0;
+    }
+    m_rho = std::min(kLargest, limit + 0.1 * (1 - limit));
+    m_step = 1;
+    return m_w = 1.0;
   }
+  // The spectral radius the steps use; 0 while the series is plain.
+  double rho() const { return m_rho; }
 
  private:
-  static constexpr double kLargest = 0.999;  // the tail factor 1 / (1 - lambda) stays below 1000
-  double m_abs = 0, m_signed = 0, m_ratio = 0;
+  // Below kSmallest the plain orders already shrink at least as fast as Chebyshev steps would after their
+  // start (0.5 against 0.27 a step), so the series stays plain; kLargest keeps the weights finite.
+  static constexpr double kSmallest = 0.5, kLargest = 0.999;
+  double m_abs = 0, m_signed = 0, m_ratio[2] = {0, 0};
   int m_seen = 0;
+  double m_rho = 0, m_w = 1;
+  int m_step = 0;
 };
 
 // The order-by-order sum over the hit lists, in slot space (FormFactors: slot 2 * position + side bit, the
@@ -61,12 +79,12 @@ class GeometricTail {
 // exitance and irradiance, so that every rank holds the whole solution.
 class HitListIteration {
  public:
-  // h0: the sources' irradiance per side, which the first order scatters. extrapolate: whether a band's
-  // geometric tail is added at once (GeometricTail).
+  // h0: the sources' irradiance per side, which the first order scatters. accelerate: whether each band's
+  // series takes Chebyshev steps once its spectral radius is known (ChebyshevSteps).
   HitListIteration(const FormFactors& ff, const PatchOptics& optics, const Scene& scene, const PatchPartition& part,
-                   RadiativeSolution& sol, std::vector<double> h0, bool extrapolate)
+                   RadiativeSolution& sol, std::vector<double> h0, bool accelerate)
       : m_ff(ff), m_optics(optics), m_part(part), m_sol(sol), m_first(part.begin()), m_n(part.own_patches()),
-        m_nb(optics.bands), m_extrapolate(extrapolate), m_area(m_n), m_irradiance(2 * m_n * m_nb) {
+        m_nb(optics.bands), m_accelerate(accelerate), m_area(m_n), m_irradiance(2 * m_n * m_nb) {
     for (std::size_t j = 0; j < m_n; ++j) m_area[j] = scene.patch(part.patch_at(m_first + j)).area;
     for (std::size_t l = 0; l < 2 * m_n; ++l)
       std::copy_n(&h0[std::size_t(side_of(l)) * m_nb], m_nb, &m_irradiance[l * m_nb]);
@@ -92,36 +110,44 @@ class HitListIteration {
     for_own_patches(nullptr, 0, [&](std::size_t j, double*) { scatter(j, &m_irradiance[2 * j * m_nb]); });
   }
 
-  // Adds the order's exitance to the solution. A band whose order is, relative to its total exitance
-  // (sum(A |dB|) / sum(A B)), below the tolerance is done: what its order would send out is its unconverged
-  // flux, and the next orders carry only the bands still active (a band that stopped has no irradiance and no
-  // exitance from then on). An active band whose orders have become geometric has its tail added
-  // (GeometricTail). True when every band is done. The residuals are the solution's.
+  // Ends the bands whose residual (what their next plain order would add), relative to their total exitance
+  // (sum(A |r|) / sum(A (x + r))), is below the tolerance: the residual is added to the solution, what it
+  // would send out is the band's unconverged flux, and the next orders carry only the bands still active
+  // (a band that stopped has no irradiance and no exitance from then on). Each active band gets its step's
+  // weight w (1: a plain order; ChebyshevSteps). True when every band is done. The residuals are the
+  // solution's.
   bool add_order(double tolerance) {
     const auto sums = sum_own_patches(3 * m_nb, [&](std::size_t j, double* out) {
       for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
         for (std::size_t k = 0; k < m_nb; ++k) {
-          const double db = m_db[l * m_nb + k];
-          m_exitance[l * m_nb + k] += db;
-          out[k] += m_area[j] * db;
+          const double r = m_db[l * m_nb + k];
+          out[k] += m_area[j] * r;
           out[m_nb + k] += m_area[j] * m_exitance[l * m_nb + k];
-          out[2 * m_nb + k] += m_area[j] * std::abs(db);
+          out[2 * m_nb + k] += m_area[j] * std::abs(r);
         }
     });
     std::vector<std::uint32_t> active;
-    std::vector<double> leaves, lambda(m_nb, 0.0);
+    std::vector<std::uint8_t> ends(m_nb, 0);
+    std::vector<double> leaves;
     for (const std::uint32_t k : m_active) {
-      m_residual[k] = sums[m_nb + k] > 0 ? sums[2 * m_nb + k] / sums[m_nb + k] : 0.0;
+      const double total = sums[m_nb + k] + sums[k];
+      m_residual[k] = total > 0 ? sums[2 * m_nb + k] / total : 0.0;
       if (m_residual[k] >= tolerance) {
         active.push_back(k);
-        if (m_extrapolate) lambda[k] = m_tails[k].observe(sums[k], sums[2 * m_nb + k]);
+        m_w[k] = m_accelerate ? m_steps[k].next(sums[k], sums[2 * m_nb + k]) : 1.0;
+        if (m_steps[k].rho() > 0 && m_d.empty()) m_d.assign(2 * m_n * m_nb, 0.0f);
         continue;
       }
       if (leaves.empty()) leaves = leaving();
       m_unconverged[k] = leaves[k];
+      ends[k] = 1;
     }
+    if (!leaves.empty())
+      for_own_patches(nullptr, 0, [&](std::size_t j, double*) {
+        for (std::size_t i = 2 * j * m_nb; i < 2 * (j + 1) * m_nb; ++i)
+          if (ends[i % m_nb]) m_exitance[i] += m_db[i];
+      });
     m_active = std::move(active);
-    if (std::any_of(lambda.begin(), lambda.end(), [](double x) { return x > 0; })) add_tails(std::move(lambda));
     return m_active.empty();
   }
 
@@ -131,7 +157,10 @@ class HitListIteration {
   // more than it adds.
   void propagate() {
     const std::size_t na = m_active.size();
-    // Each ray of side s carries db_s A_s / K_s.
+    // The step d = w r + (w - 1) d_before (d = r for a plain order) is added to the solution, and r - d kept
+    // for the next residual (gather); each ray of side s carries d_s A_s / K_s. The step is kept for the next
+    // in a float: any d_before keeps the residual exact, as long as the d added is the d sent.
+    const bool steps = !m_d.empty();
     const auto escaped = sum_own_patches(2 * na, [&](std::size_t j, double* out) {
       for (std::size_t l = 2 * j; l < 2 * j + 2; ++l) {
         const std::size_t slot = 2 * m_first + l;
@@ -139,7 +168,15 @@ class HitListIteration {
         const double w = k_rays ? m_area[j] / k_rays : 0.0;
         const double sky = m_ff.sky_at(slot), lost = m_ff.lost_at(slot);
         for (std::size_t a = 0; a < na; ++a) {
-          const double f = w * m_db[l * m_nb + m_active[a]];
+          const std::size_t i = l * m_nb + m_active[a];
+          const double omega = m_w[m_active[a]];
+          const double d = omega == 1.0 ? m_db[i] : omega * m_db[i] + (omega - 1) * double(m_d[i]);
+          if (steps) {
+            m_d[i] = float(d);
+            m_db[i] -= d;
+          }
+          m_exitance[i] += d;
+          const double f = w * d;
           m_flux[slot * na + a] = f;
           out[a] += sky * f;
           out[na + a] += lost * f;
@@ -168,14 +205,26 @@ class HitListIteration {
   // The solution's exitance and irradiance, per side (2 * patch + side bit), of every rank's patches. The
   // iteration's arrays are released first, so that the peak stays the iteration's.
   void finish() {
+    // A band still active (the orders ran out) keeps its last residual too, so that its exitance is what its
+    // irradiance scatters.
+    if (!m_active.empty())
+      for_own_patches(nullptr, 0, [&](std::size_t j, double*) {
+        for (std::size_t l = 2 * j; l < 2 * j + 2; ++l)
+          for (const std::uint32_t k : m_active) m_exitance[l * m_nb + k] += m_db[l * m_nb + k];
+      });
     for (std::vector<double>* v : {&m_db, &m_flux}) std::vector<double>().swap(*v);
+    std::vector<float>().swap(m_d);
     m_sol.exitance = to_sides(std::move(m_exitance));
     m_sol.irradiance = to_sides(std::move(m_irradiance));
   }
 
   std::vector<double>& residual() { return m_residual; }
-  // The orders that added a geometric tail.
-  int tails_added() const { return m_tails_added; }
+  // The largest spectral radius a band's Chebyshev steps used (0: none took them).
+  double chebyshev_rho() const {
+    double rho = 0;
+    for (const ChebyshevSteps& c : m_steps) rho = std::max(rho, c.rho());
+    return rho;
+  }
   // Bytes this rank received from the others.
   std::uint64_t received_bytes() const { return m_received; }
 
@@ -190,27 +239,11 @@ class HitListIteration {
     });
   }
 
-  // Adds each band's geometric tail, c - 1 more times its order's exitance (c = 1 / (1 - lambda[k]); lambda 0:
-  // none), to the solution and to what the order sends; the next gather subtracts lambda times it.
-  void add_tails(std::vector<double> lambda) {
-    std::vector<double> more(m_nb, 0.0);
-    for (std::size_t k = 0; k < m_nb; ++k)
-      if (lambda[k] > 0) more[k] = lambda[k] / (1 - lambda[k]);
-    for_own_patches(nullptr, 0, [&](std::size_t j, double*) {
-      for (std::size_t i = 2 * j * m_nb; i < 2 * (j + 1) * m_nb; ++i) {
-        const double add = more[i % m_nb] * m_db[i];
-        m_exitance[i] += add;
-        m_db[i] += add;
-      }
-    });
-    m_lambda = std::move(lambda);
-    ++m_tails_added;
-  }
-
-  // After an order that added a tail: patch j's new exitance less lambda times what it sent (old, its two
-  // sides' bands).
-  void subtract_tail(std::size_t j, const double* old) {
-    for (std::size_t i = 0; i < 2 * m_nb; ++i) m_db[2 * j * m_nb + i] -= m_lambda[i % m_nb] * old[i];
+  // After a step with Chebyshev weights: patch j's residual, scattered from the step's transport, plus what
+  // the step left of the residual before it (before: r - d, kept by propagate), for the active bands.
+  void add_left(std::size_t j, const double* before) {
+    for (const std::uint32_t k : m_active)
+      for (std::size_t side = 0; side < 2; ++side) m_db[(2 * j + side) * m_nb + k] += before[side * m_nb + k];
   }
 
   std::uint32_t side_of(std::size_t local_slot) const { return m_ff.side_at(std::uint32_t(2 * m_first + local_slot)); }
@@ -287,9 +320,9 @@ class HitListIteration {
   template <std::size_t NA>
   void gather() {
     const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = m_active.size();
-    const bool tail = !m_lambda.empty();
+    const bool steps = !m_d.empty();
     parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
-      std::vector<double> dh(2 * m_nb, 0.0), acc(na), old(tail ? 2 * m_nb : 0);
+      std::vector<double> dh(2 * m_nb, 0.0), acc(na), before(steps ? 2 * m_nb : 0);
       const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
       const std::size_t hi = std::min(m_part.patch_count(), (first + e) * chunk) - m_first;
       for (std::size_t j = lo; j < hi; ++j) {
@@ -303,12 +336,11 @@ class HitListIteration {
             m_irradiance[l * m_nb + k] += dh[side * m_nb + k];
           }
         }
-        if (tail) std::copy_n(&m_db[2 * j * m_nb], 2 * m_nb, old.data());
+        if (steps) std::copy_n(&m_db[2 * j * m_nb], 2 * m_nb, before.data());
         scatter(j, dh.data());
-        if (tail) subtract_tail(j, old.data());
+        if (steps) add_left(j, before.data());
       }
     });
-    m_lambda.clear();
   }
 
   // The flux of the sources of the receiver at `slot`, per active band, into out. With NA fixed the sums
@@ -338,10 +370,10 @@ class HitListIteration {
   const PatchPartition& m_part;
   RadiativeSolution& m_sol;
   std::size_t m_first, m_n, m_nb;  // this rank's first position and patches; bands
-  bool m_extrapolate;
-  std::vector<GeometricTail> m_tails = std::vector<GeometricTail>(m_nb);
-  std::vector<double> m_lambda;    // per band, after an order that added a tail; else empty
-  int m_tails_added = 0;
+  bool m_accelerate;
+  std::vector<ChebyshevSteps> m_steps = std::vector<ChebyshevSteps>(m_nb);
+  std::vector<double> m_w = std::vector<double>(m_nb, 1.0);  // per band, the current step's weight
+  std::vector<float> m_d;  // per own slot and band, the last step (once a band takes Chebyshev steps)
   std::vector<double> m_area;      // of this rank's patches
   std::vector<double> m_re;        // per own slot, 1 / (1 - returned fraction), or empty
   // Per own slot and band: the solution's irradiance and exitance, and the current order's exitance.
@@ -403,7 +435,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   rep.seconds_sun = m_cache->seconds_sun();
   rep.exchanged_bytes_form_factors = ff.exchanged_bytes();
 
-  HitListIteration orders(ff, optics, scene.geometry(), part, sol, std::move(h0), m_options.extrapolate);
+  HitListIteration orders(ff, optics, scene.geometry(), part, sol, std::move(h0), m_options.accelerate);
   // first_exitance stays the first emission (the BRF sensor's single scattering at a point); what the
   // returns add to it is counted with the multiple scattering.
   Progress progress("radiosity", 0, "orders");
@@ -422,7 +454,7 @@ RadiativeSolution RadiositySolver::solve(const RadiativeScene& scene, std::span<
   // what the iteration did not follow further.
   sol.energy.unconverged = orders.unconverged();
   rep.residual = orders.residual();
-  rep.tails_added = orders.tails_added();
+  rep.chebyshev_rho = orders.chebyshev_rho();
   orders.finish();
   rep.ranks = part.parts();
   rep.exchanged_bytes_iteration = orders.received_bytes();

@@ -34,10 +34,10 @@ struct RadiosityOptions {
   std::uint64_t sun_seed = 0;      // the shadow rays' streams; 0 takes the form factors' seed
   double tolerance = 1e-6;         // relative change of total exitance that ends each band's iteration
   int max_iterations = 10000;
-  // Whether a band's geometric tail is added once its orders shrink by a steady ratio lambda (the order's
-  // exitance times lambda / (1 - lambda), the next order less lambda times it): the same fixed point in fewer
-  // orders (docs/physics.md, "Radiosity"). Off: the plain series, order by order.
-  bool extrapolate = true;
+  // Whether each band's series takes Chebyshev steps once the plain orders have shown its spectral radius:
+  // the same fixed point in about half the orders (docs/physics.md, "Radiosity"). Off: the plain series,
+  // order by order.
+  bool accelerate = true;
   // Whether the hit lists are kept for the next solve of the same geometry (a sweep over optics or sources
   // pays for them once), or released as soon as the iteration is done (a run that solves once, so that
   // replicates do not hold theirs side by side).

@@ -117,25 +117,25 @@ TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
       replace_once(base, "rays_per_side: 16", "rays_per_side: 65025, element_size: off, replicates: 1"), "x.yaml");
   const RunEstimate est = estimate_run(x);
   // 40 leaves + 16 ground facets, two sides each, 65025 rays per side; rays are cast from 96 of the sides
-  // (not the soil's black backs): a 4-byte target per ray, all of them in one batch of 4-byte sources while
-  // they are coded (fewer than 2^24), and 2.85 bytes a ray of coded list.
+  // (not the soil's black backs): a 4-byte target per ray and 2.85 bytes a ray of coded list (the lists are
+  // coded as the targets are read, with a receiver's last source in four bytes a side).
   EXPECT_EQ(est.form_factor_rays, (2u * 40 + 16) * 65025);
-  EXPECT_GE(est.form_factor_bytes, std::uint64_t(2 * 40 + 16) * 65025 * 1085 / 100);
-  EXPECT_LE(est.form_factor_bytes, std::uint64_t(2 * 40 + 16) * 65025 * 1085 / 100 + (1u << 20));
+  EXPECT_GE(est.form_factor_bytes, std::uint64_t(2 * 40 + 16) * 65025 * 685 / 100);
+  EXPECT_LE(est.form_factor_bytes, std::uint64_t(2 * 40 + 16) * 65025 * 685 / 100 + (1u << 20));
   // Two replicates (the default) cast about the same rays in all, 32,513 per side each (a 181 x 180 grid),
   // and hold about the same coded lists; the first's are released when its iteration ends (a run solves
-  // once), so the second builds its own alone, from its own targets and sources: (2.85 + 8) / 2 of 10.85
-  // bytes a ray, half of one replicate's peak.
+  // once), so the second builds its own alone, from its own targets: (2.85 + 4) / 2 of 6.85 bytes a ray,
+  // half of one replicate's peak.
   const Experiment two = parse_experiment(replace_once(base, "rays_per_side: 16", "rays_per_side: 65025, element_size: off"), "x.yaml");
   EXPECT_EQ(two.replicates, 2);
   const RunEstimate est2 = estimate_run(two);
   EXPECT_EQ(est2.form_factor_rays, 2u * (2 * 40 + 16) * 181 * 180);
   EXPECT_NEAR(double(est2.form_factor_bytes), 0.5 * double(est.form_factor_bytes), 0.01 * double(est.form_factor_bytes));
   // A sweep keeps every replicate's lists for its next combination: the second builds beside the first's,
-  // (2 x 2.85 + 8) / 2 of 10.85 bytes a ray.
+  // (2 x 2.85 + 4) / 2 of 6.85 bytes a ray.
   Experiment kept = two;
   kept.radiosity.keep_form_factors = true;
-  EXPECT_NEAR(double(estimate_run(kept).form_factor_bytes), 0.631 * double(est.form_factor_bytes),
+  EXPECT_NEAR(double(estimate_run(kept).form_factor_bytes), 0.708 * double(est.form_factor_bytes),
               0.01 * double(est.form_factor_bytes));
   set_memory_cap(16u << 20);
   try {
@@ -165,7 +165,7 @@ TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
   } catch (const LimitError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("the run (estimate: 56 patches, "), std::string::npos) << m;
-    EXPECT_NE(m.find("; form factors 64.6 MB for 112 patch sides x 65025 rays) needs about"), std::string::npos) << m;
+    EXPECT_NE(m.find("; form factors 40.8 MB for 112 patch sides x 65025 rays) needs about"), std::string::npos) << m;
     EXPECT_NE(m.find("more than the cap of 16.0 MB (--max-memory)"), std::string::npos) << m;
   }
   EXPECT_FALSE(fs::exists(out));  // refused before the folder is made

@@ -75,7 +75,7 @@ TEST(DenseRadiosity, JacobiGivesTheHitListSolutionPerSideAndBand) {
   Fixture f;
   ASSERT_GT(f.scene.patch_count(), 300u);
   RadiosityOptions o = f.x.radiosity;
-  o.extrapolate = false;  // the plain series, order by order, as the dense Jacobi sums it
+  o.accelerate = false;  // the plain series, order by order, as the dense Jacobi sums it
   RadiositySolver lists(o);
   DenseRadiositySolver dense(o, DenseIteration::jacobi);
   const RadiativeSolution a = lists.solve(f.x.world);
@@ -99,7 +99,7 @@ TEST(DenseRadiosity, GaussSeidelConvergesToTheSameSolutionInFewerSweeps) {
   Fixture f;
   RadiosityOptions o = f.x.radiosity;
   o.tolerance = 1e-11;  // both close to the fixed point, so that the iterations' different truncations vanish
-  o.extrapolate = false;  // fewer sweeps than the plain series (the geometric tail takes fewer still)
+  o.accelerate = false;  // fewer sweeps than the plain series (the Chebyshev steps take fewer still)
   RadiositySolver lists(o);
   DenseRadiositySolver dense(o, DenseIteration::gauss_seidel);
   const RadiativeSolution a = lists.solve(f.x.world);

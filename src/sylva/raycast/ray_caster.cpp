@@ -62,8 +62,10 @@ class PeriodicRayCaster final : public RayCaster {
   }
 
   // The rays' first segments in the tile go to the back end in packets of consecutive rays with the same
-  // exclusion (one patch's rays toward the sun); a ray that crosses a wall unblocked is walked on its own
-  // from its start. The same answers as one ray at a time, up to the back end's packet arithmetic.
+  // exclusion (one patch's rays toward the sun: the same patch and image, and for a mesh patch the same
+  // triangle; a planar patch is excluded whole); a packet of one ray is traced alone, and a ray that crosses
+  // a wall unblocked is walked on its own from its start. The same answers as one ray at a time, up to the
+  // back end's packet arithmetic.
   void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override {
     if (!m_options.periodic) return RayCaster::occluded(rays, blocked);
     SYLVA_CHECK(rays.size() == blocked.size(), "{} rays but {} results", rays.size(), blocked.size());
@@ -74,7 +76,8 @@ class PeriodicRayCaster final : public RayCaster {
     std::size_t n = 0;
     Exclusion shared;
     const auto flush = [&] {
-      m_backend->occluded(std::span<const Segment>(segments.data(), n), shared, std::span<std::uint8_t>(out.data(), n));
+      if (n == 1) out[0] = m_backend->occluded(segments[0].origin, segments[0].dir, segments[0].tfar, shared) ? 1 : 0;
+      else m_backend->occluded(std::span<const Segment>(segments.data(), n), shared, std::span<std::uint8_t>(out.data(), n));
       for (std::size_t q = 0; q < n; ++q)
         blocked[index[q]] = out[q] ? 1 : (whole[q] ? 0 : (occluded(rays[index[q]]) ? 1 : 0));
       n = 0;
@@ -89,7 +92,7 @@ class PeriodicRayCaster final : public RayCaster {
       if (!enter(ray, o, ex, t_acc, end)) continue;
       const TileExit exit = exit_from(o, ray.direction);
       const double left = ray.tmax - t_acc;
-      if (n == SegmentCaster::kPacket || (n > 0 && !(ex == shared))) flush();
+      if (n == SegmentCaster::kPacket || (n > 0 && !same_exclusion(ex, shared))) flush();
       shared = ex;
       segments[n] = Segment{o, ray.direction, std::min(exit.t, left)};
       index[n] = i;
@@ -100,6 +103,12 @@ class PeriodicRayCaster final : public RayCaster {
   }
 
  private:
+  // Whether two rays' exclusions ignore the same primitives (a planar patch's are all its triangles).
+  bool same_exclusion(const Exclusion& a, const Exclusion& b) const {
+    if (a.patch != b.patch || a.dx != b.dx || a.dy != b.dy) return false;
+    return a.triangle == b.triangle || a.patch == no_patch || m_scene.patch(a.patch).planar();
+  }
+
   // Where a ray inside the tile's column leaves it: t along d, and whether that ends the ray (through the top
   // or the bottom of the slab, or never: a ray parallel to every wall) rather than crossing a wall.
   struct TileExit {

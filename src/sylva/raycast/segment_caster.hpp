@@ -16,7 +16,6 @@ struct Exclusion {
   PatchId patch = no_patch;
   std::uint32_t triangle = no_index;
   int dx = 0, dy = 0;
-  bool operator==(const Exclusion&) const = default;
 };
 
 // One straight piece of a ray, for the batch queries: from origin along dir (unit) to tfar, m.

@@ -78,7 +78,8 @@ class SideEmitter {
   SideEmitter(const RadiativeScene& world, std::pair<int, int> grid, int tries)
       : m_world(world), m_scene(world.geometry()), m_caster(world.caster()), m_nx(grid.first), m_ny(grid.second),
         m_k(std::min(65535, m_nx * m_ny)), m_tries(tries), m_pts(std::size_t(m_nx) * m_ny), m_dirs(m_pts.size()),
-        m_perm(m_pts.size()), m_points(m_pts.size()), m_solids(world.has_solids()) {}
+        m_perm(m_pts.size()), m_points(m_pts.size()), m_rank(block_ranks(m_nx, m_ny)), m_by_rank(m_pts.size()), m_rays(m_pts.size()), m_batch(m_pts.size()),
+        m_hits(m_pts.size()), m_batch_hits(m_pts.size()), m_solids(world.has_solids()) {}
 
   SideCounts emit(std::size_t side, std::uint64_t seed, std::uint32_t* out) {
     const auto patch = PatchId(side / 2);
@@ -90,23 +91,20 @@ class SideEmitter {
     for (std::uint32_t i = 0; i < m_perm.size(); ++i) m_perm[i] = i;
     for (std::size_t i = m_perm.size(); i > 1; --i) std::swap(m_perm[i - 1], m_perm[rng.uniform_int(std::uint32_t(i))]);
     m_scene.sample_points(patch, m_pts, m_points);
+    // The side's first rays in one batch; returns and redraws one by one after, in the rays' order, so the
+    // random stream is the same as one ray at a time.
+    cast_first_rays(back);
+    // A new draw: a point and a direction at random.
+    const auto draw = [&](std::uint32_t) {
+      const SurfacePoint sp = m_scene.sample_point(patch, rng.uniform(), rng.uniform());
+      const Point2 u{rng.uniform(), rng.uniform()};
+      return leaving(sp, u, back);
+    };
     SideCounts n;
     for (int r = 0; r < m_k; ++r) {
-      SurfacePoint sp = m_points[r];
-      Point2 u = m_dirs[m_perm[r]];
-      bool redraw = false;
-      const auto draw = [&](std::uint32_t t) {
-        if (t > 0 || redraw) {
-          sp = m_scene.sample_point(patch, rng.uniform(), rng.uniform());
-          u = {rng.uniform(), rng.uniform()};
-        }
-        const Vec3 normal = back ? -sp.normal : sp.normal;
-        return Ray::leaving(sp, Frame::from_normal(normal).to_world(sample_cosine_hemisphere(u.x, u.y)));
-      };
-      Emission e = cast_emission(m_caster, std::uint32_t(m_tries), draw);
+      Emission e = continue_emission(m_caster, std::uint32_t(m_tries), draw, m_rays[r], m_hits[r]);
       for (int t = 1; t < m_tries && enters_a_solid(e); ++t) {
         ++n.buried;
-        redraw = true;
         e = cast_emission(m_caster, std::uint32_t(m_tries), draw);
       }
       n.attempts += e.returns + (e.left() ? 1 : 0);
@@ -123,6 +121,43 @@ class SideEmitter {
   }
 
  private:
+  // The direction strata in blocks of 4 x 4 cells: the rank of each cell (j nx + i), block by block. A block
+  // maps to directions in one wedge of the hemisphere (sample_disk_concentric keeps a square's quadrants in
+  // the disc's quadrants), so consecutive ranks make packets of rays with similar directions.
+  static std::vector<std::uint32_t> block_ranks(int nx, int ny) {
+    constexpr int b = 4;
+    std::vector<std::uint32_t> rank(std::size_t(nx) * std::size_t(ny));
+    std::uint32_t next = 0;
+    for (int bj = 0; bj < ny; bj += b)
+      for (int bi = 0; bi < nx; bi += b)
+        for (int j = bj; j < std::min(ny, bj + b); ++j)
+          for (int i = bi; i < std::min(nx, bi + b); ++i) rank[std::size_t(j) * nx + i] = next++;
+    return rank;
+  }
+
+  // The first ray of each of the side's K rays (its stratified point and direction) cast in one batch, in the
+  // order of their directions' blocks (the caster traces consecutive rays in packets): m_rays and m_hits by ray.
+  void cast_first_rays(bool back) {
+    std::fill(m_by_rank.begin(), m_by_rank.end(), no_ray);
+    for (int r = 0; r < m_k; ++r) m_by_rank[m_rank[m_perm[r]]] = std::uint32_t(r);
+    std::size_t n = 0;
+    for (const std::uint32_t r : m_by_rank)
+      if (r != no_ray) {
+        m_rays[r] = leaving(m_points[r], m_dirs[m_perm[r]], back);
+        m_batch[n++] = m_rays[r];
+      }
+    m_caster.intersect(std::span<const Ray>(m_batch.data(), n), std::span<Hit>(m_batch_hits.data(), n));
+    n = 0;
+    for (const std::uint32_t r : m_by_rank)
+      if (r != no_ray) m_hits[r] = m_batch_hits[n++];
+  }
+
+  // The ray from sp on this side (the back's normal is -sp.normal) along the cosine-distributed direction of u.
+  static Ray leaving(const SurfacePoint& sp, Point2 u, bool back) {
+    const Vec3 normal = back ? -sp.normal : sp.normal;
+    return Ray::leaving(sp, Frame::from_normal(normal).to_world(sample_cosine_hemisphere(u.x, u.y)));
+  }
+
   bool enters_a_solid(const Emission& e) const {
     return m_solids && e.hit.hit() && e.hit.side == Side::back && m_world.optics_of(e.hit.patch).back_interior;
   }
@@ -141,7 +176,11 @@ class SideEmitter {
   std::vector<Point2> m_pts, m_dirs;
   std::vector<std::uint32_t> m_perm;
   std::vector<SurfacePoint> m_points;
+  std::vector<std::uint32_t> m_rank, m_by_rank;  // block_ranks, and the ray (or no_ray) of each rank
+  std::vector<Ray> m_rays, m_batch;             // by ray, and in the batch's order
+  std::vector<Hit> m_hits, m_batch_hits;
   bool m_solids;
+  static constexpr std::uint32_t no_ray = 0xFFFFFFFFu;
 };
 
 // The hit lists' code (FormFactors::for_each_source reads it): a receiver's first source as its zig-zagged

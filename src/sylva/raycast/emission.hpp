@@ -16,24 +16,40 @@ struct Emission {
   bool left() const { return hit.kind != HitKind::returned; }
 };
 
-// Casts draw(t) for t = 0, 1, ... until a ray is not returned, at most max_draws rays; returned(ray) is
-// called for each returned ray (a photon's local estimates of that emission, say).
+// The emission whose first ray, draw(0), met `first` (a batch cast it): draws t = 1, 2, ... while the rays
+// are returned, at most max_draws rays in all; returned(ray) is called for each returned ray (a photon's
+// local estimates of that emission, say).
 template <typename Draw, typename OnReturn>
-Emission cast_emission(const RayCaster& caster, std::uint32_t max_draws, Draw&& draw, OnReturn&& returned) {
+Emission continue_emission(const RayCaster& caster, std::uint32_t max_draws, Draw&& draw, OnReturn&& returned,
+                           const Ray& first_ray, const Hit& first) {
   Emission e;
-  for (std::uint32_t t = 0; t < max_draws; ++t) {
-    const Ray ray = draw(t);
-    e.hit = caster.intersect(ray);
-    if (e.hit.kind != HitKind::returned) return e;
+  e.hit = first;
+  Ray ray = first_ray;
+  for (std::uint32_t t = 1; e.hit.kind == HitKind::returned; ++t) {
     ++e.returns;
     returned(ray);
+    if (t >= max_draws) break;
+    ray = draw(t);
+    e.hit = caster.intersect(ray);
   }
   return e;
+}
+
+// Casts draw(t) for t = 0, 1, ... until a ray is not returned, at most max_draws rays (at least one).
+template <typename Draw, typename OnReturn>
+Emission cast_emission(const RayCaster& caster, std::uint32_t max_draws, Draw&& draw, OnReturn&& returned) {
+  const Ray ray = draw(0);
+  return continue_emission(caster, max_draws, draw, returned, ray, caster.intersect(ray));
 }
 
 template <typename Draw>
 Emission cast_emission(const RayCaster& caster, std::uint32_t max_draws, Draw&& draw) {
   return cast_emission(caster, max_draws, std::forward<Draw>(draw), [](const Ray&) {});
+}
+
+template <typename Draw>
+Emission continue_emission(const RayCaster& caster, std::uint32_t max_draws, Draw&& draw, const Ray& first_ray, const Hit& first) {
+  return continue_emission(caster, max_draws, std::forward<Draw>(draw), [](const Ray&) {}, first_ray, first);
 }
 
 }  // namespace sylva

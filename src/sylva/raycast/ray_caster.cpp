@@ -36,16 +36,7 @@ class PeriodicRayCaster final : public RayCaster {
     walk(ray, [&](const Vec3& o, double tfar, const Exclusion& ex, double t_acc, std::uint32_t wraps) {
       SegmentHit sh;
       if (!m_backend->intersect(o, ray.direction, tfar, ex, sh)) return false;
-      hit.kind = HitKind::patch;
-      hit.patch = sh.patch;
-      hit.triangle = sh.triangle;
-      hit.distance = t_acc + sh.t;
-      hit.point = o + ray.direction * double(sh.t);
-      hit.normal = normalize(Vec3(sh.ng));
-      hit.side = dot(ray.direction, hit.normal) < 0 ? Side::front : Side::back;
-      hit.wraps = wraps;
-      hit.image_dx = std::int16_t(sh.dx);
-      hit.image_dy = std::int16_t(sh.dy);
+      hit = to_hit(sh, o, ray.direction, t_acc, wraps);
       return true;
     }, hit);
     return hit;
@@ -61,54 +52,46 @@ class PeriodicRayCaster final : public RayCaster {
     return blocked;
   }
 
-  // The rays' first segments in the tile go to the back end in packets of consecutive rays with the same
-  // exclusion (one patch's rays toward the sun: the same patch and image, and for a mesh patch the same
-  // triangle; a planar patch is excluded whole); a packet of one ray is traced alone, and a ray that crosses
-  // a wall unblocked is walked on its own from its start. The same answers as one ray at a time, up to the
+  // The batches trace the rays' first segments in the tile in packets (for_each_packet); a ray that crosses a
+  // wall without a hit is walked on its own from its start. The same answers as one ray at a time, up to the
   // back end's packet arithmetic.
+  void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override {
+    if (!m_options.periodic) return RayCaster::intersect(rays, hits);
+    SYLVA_CHECK(rays.size() == hits.size(), "{} rays but {} hits", rays.size(), hits.size());
+    std::array<SegmentHit, SegmentCaster::kPacket> found_hits;
+    std::array<std::uint8_t, SegmentCaster::kPacket> found;
+    for_each_packet(rays, [&](std::size_t i, const Hit& end) { hits[i] = end; },
+                    [&](std::span<const Segment> segments, std::span<const Lane> lanes, const Exclusion& shared) {
+      const std::size_t n = segments.size();
+      if (n == 1) found[0] = m_backend->intersect(segments[0].origin, segments[0].dir, segments[0].tfar, shared, found_hits[0]);
+      else m_backend->intersect(segments, shared, std::span(found_hits.data(), n), std::span(found.data(), n));
+      for (std::size_t q = 0; q < n; ++q) {
+        const Ray& ray = rays[lanes[q].ray];
+        Hit& h = hits[lanes[q].ray];
+        if (found[q]) h = to_hit(found_hits[q], segments[q].origin, ray.direction, lanes[q].t_acc, 0);
+        else if (!ended(lanes[q].exit, lanes[q].left, ray.direction, 0, h)) h = intersect(ray);
+      }
+    });
+  }
+
   void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override {
     if (!m_options.periodic) return RayCaster::occluded(rays, blocked);
     SYLVA_CHECK(rays.size() == blocked.size(), "{} rays but {} results", rays.size(), blocked.size());
-    std::array<Segment, SegmentCaster::kPacket> segments;
-    std::array<std::size_t, SegmentCaster::kPacket> index;
-    std::array<bool, SegmentCaster::kPacket> whole;  // the first segment is all of the ray that is left
     std::array<std::uint8_t, SegmentCaster::kPacket> out;
-    std::size_t n = 0;
-    Exclusion shared;
-    const auto flush = [&] {
+    for_each_packet(rays, [&](std::size_t i, const Hit&) { blocked[i] = 0; },
+                    [&](std::span<const Segment> segments, std::span<const Lane> lanes, const Exclusion& shared) {
+      const std::size_t n = segments.size();
       if (n == 1) out[0] = m_backend->occluded(segments[0].origin, segments[0].dir, segments[0].tfar, shared) ? 1 : 0;
-      else m_backend->occluded(std::span<const Segment>(segments.data(), n), shared, std::span<std::uint8_t>(out.data(), n));
-      for (std::size_t q = 0; q < n; ++q)
-        blocked[index[q]] = out[q] ? 1 : (whole[q] ? 0 : (occluded(rays[index[q]]) ? 1 : 0));
-      n = 0;
-    };
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      const Ray& ray = rays[i];
-      Vec3 o;
-      Exclusion ex;
-      double t_acc = 0;
-      Hit end;
-      blocked[i] = 0;
-      if (!enter(ray, o, ex, t_acc, end)) continue;
-      const TileExit exit = exit_from(o, ray.direction);
-      const double left = ray.tmax - t_acc;
-      if (n == SegmentCaster::kPacket || (n > 0 && !same_exclusion(ex, shared))) flush();
-      shared = ex;
-      segments[n] = Segment{o, ray.direction, std::min(exit.t, left)};
-      index[n] = i;
-      whole[n] = left <= exit.t || exit.ends;
-      ++n;
-    }
-    if (n > 0) flush();
+      else m_backend->occluded(segments, shared, std::span(out.data(), n));
+      for (std::size_t q = 0; q < n; ++q) {
+        const Ray& ray = rays[lanes[q].ray];
+        Hit end;
+        blocked[lanes[q].ray] = out[q] ? 1 : (ended(lanes[q].exit, lanes[q].left, ray.direction, 0, end) ? 0 : (occluded(ray) ? 1 : 0));
+      }
+    });
   }
 
  private:
-  // Whether two rays' exclusions ignore the same primitives (a planar patch's are all its triangles).
-  bool same_exclusion(const Exclusion& a, const Exclusion& b) const {
-    if (a.patch != b.patch || a.dx != b.dx || a.dy != b.dy) return false;
-    return a.triangle == b.triangle || a.patch == no_patch || m_scene.patch(a.patch).planar();
-  }
-
   // Where a ray inside the tile's column leaves it: t along d, and whether that ends the ray (through the top
   // or the bottom of the slab, or never: a ray parallel to every wall) rather than crossing a wall.
   struct TileExit {
@@ -121,6 +104,81 @@ class PeriodicRayCaster final : public RayCaster {
     const double tz = d.z > 0 ? (m_zhi - o.z) / d.z : (d.z < 0 ? (m_zlo - o.z) / d.z : inf);
     const double t = std::max(0.0, std::min({tx, ty, tz}));
     return {t, tx, ty, t == tz || !std::isfinite(t)};
+  }
+
+  // The hit of a ray whose segment from o (t_acc along the ray, after `wraps` walls) met sh.
+  static Hit to_hit(const SegmentHit& sh, const Vec3& o, const Vec3& d, double t_acc, std::uint32_t wraps) {
+    Hit hit;
+    hit.kind = HitKind::patch;
+    hit.patch = sh.patch;
+    hit.triangle = sh.triangle;
+    hit.distance = t_acc + sh.t;
+    hit.point = o + d * double(sh.t);
+    hit.normal = normalize(Vec3(sh.ng));
+    hit.side = dot(d, hit.normal) < 0 ? Side::front : Side::back;
+    hit.wraps = wraps;
+    hit.image_dx = std::int16_t(sh.dx);
+    hit.image_dy = std::int16_t(sh.dy);
+    return hit;
+  }
+
+  // A ray's first segment in the tile, in a packet: which ray, where its segment leaves the tile, what is left
+  // of the ray there, and the distance it had come to the segment's start.
+  struct Lane {
+    std::size_t ray;
+    TileExit exit;
+    double left, t_acc;
+  };
+
+  // Calls outside(i, end) for each ray i that ends before it reaches the tile, and packet(segments, lanes,
+  // exclusion) for its first segments in the tile, in packets of at most kPacket consecutive rays that share
+  // an exclusion (one patch's rays: the same patch and image, and for a mesh patch the same triangle; a planar
+  // patch is excluded whole).
+  template <typename Outside, typename Packet>
+  void for_each_packet(std::span<const Ray> rays, Outside&& outside, Packet&& packet) const {
+    std::array<Segment, SegmentCaster::kPacket> segments;
+    std::array<Lane, SegmentCaster::kPacket> lanes;
+    std::size_t n = 0;
+    Exclusion shared;
+    const auto flush = [&] {
+      packet(std::span<const Segment>(segments.data(), n), std::span<const Lane>(lanes.data(), n), shared);
+      n = 0;
+    };
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Ray& ray = rays[i];
+      Vec3 o;
+      Exclusion ex;
+      double t_acc = 0;
+      Hit end;
+      if (!enter(ray, o, ex, t_acc, end)) {
+        outside(i, end);
+        continue;
+      }
+      const TileExit exit = exit_from(o, ray.direction);
+      const double left = ray.tmax - t_acc;
+      if (n == SegmentCaster::kPacket || (n > 0 && !same_exclusion(ex, shared))) flush();
+      shared = ex;
+      segments[n] = Segment{o, ray.direction, std::min(exit.t, left)};
+      lanes[n] = Lane{i, exit, left, t_acc};
+      ++n;
+    }
+    if (n > 0) flush();
+  }
+
+  // Whether two rays' exclusions ignore the same primitives (a planar patch's are all its triangles).
+  bool same_exclusion(const Exclusion& a, const Exclusion& b) const {
+    if (a.patch != b.patch || a.dx != b.dx || a.dy != b.dy) return false;
+    return a.triangle == b.triangle || a.patch == no_patch || m_scene.patch(a.patch).planar();
+  }
+
+  // Whether a ray that met nothing on its segment up to `exit` (`left` m of it then left, after `wraps` walls)
+  // ends there rather than crossing a wall, and how (end).
+  static bool ended(const TileExit& exit, double left, const Vec3& d, std::uint32_t wraps, Hit& end) {
+    if (left <= exit.t) end.kind = HitKind::none;
+    else if (exit.ends) end.kind = !std::isfinite(exit.t) ? HitKind::lost : (d.z > 0 ? HitKind::sky : HitKind::bottom);
+    else return false;
+    end.wraps = wraps;
+    return true;
   }
 
   // The periodic ray's start: moved along its direction into the slab of the scene's heights and into the
@@ -171,12 +229,7 @@ class PeriodicRayCaster final : public RayCaster {
       const double texit = exit.t, tx = exit.tx, ty = exit.ty;
       const double left = ray.tmax - t_acc;
       if (segment(o, std::min(texit, left), ex, t_acc, wraps)) return;
-      if (left <= texit) { end.kind = HitKind::none; end.wraps = wraps; return; }
-      if (exit.ends) {
-        end.kind = !std::isfinite(texit) ? HitKind::lost : (d.z > 0 ? HitKind::sky : HitKind::bottom);
-        end.wraps = wraps;
-        return;
-      }
+      if (ended(exit, left, d, wraps, end)) return;
       if (wraps >= m_options.max_wraps) { end.kind = HitKind::lost; end.wraps = wraps; return; }
       t_acc += texit;
       o = o + d * texit;

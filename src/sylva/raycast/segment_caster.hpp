@@ -47,6 +47,13 @@ class SegmentCaster {
     for (std::size_t i = 0; i < segments.size(); ++i)
       blocked[i] = occluded(segments[i].origin, segments[i].dir, segments[i].tfar, ex) ? 1 : 0;
   }
+  // The closest hits of at most kPacket segments that share one exclusion (one patch's rays, from points
+  // near each other): found[i] 1 and hits[i] set when segment i hits. The default asks one at a time.
+  virtual void intersect(std::span<const Segment> segments, const Exclusion& ex, std::span<SegmentHit> hits,
+                         std::span<std::uint8_t> found) const {
+    for (std::size_t i = 0; i < segments.size(); ++i)
+      found[i] = intersect(segments[i].origin, segments[i].dir, segments[i].tfar, ex, hits[i]) ? 1 : 0;
+  }
   virtual std::size_t primitive_count() const = 0;
   // Bytes the back end holds for its acceleration structures and geometry copies (0 if unknown).
   virtual std::size_t memory_bytes() const { return 0; }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/rng.hpp>
@@ -248,4 +249,46 @@ TEST(RayCaster, BatchesMatchSingleQueries) {
     ASSERT_EQ(bool(blocked[i]), rc->occluded(rays[i]));
     ASSERT_EQ(bool(blocked[i]), h.hit());
   }
+}
+
+TEST(RayCaster, BatchesOfRaysLeavingPatchesMatchSingleQueries) {
+  // Rays leaving discs, 40 per disc (packets of 16, 16 and 8 sharing one exclusion), some of them across the
+  // walls of a small tile, some to the sky: the batch finds what each ray finds alone, the disc left excluded.
+  Scene s(Tile::centred(1, 1));
+  add_ground(s, s.add_component("soil"), 0.3);
+  Rng rng(11, 0);
+  const auto leaf = s.add_component("leaf");
+  for (int i = 0; i < 300; ++i)
+    s.add_disc({rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(0.1, 1)}, sample_uniform_sphere(rng.uniform(), rng.uniform()),
+               0.04, leaf);
+  const auto rc = make_ray_caster(s);
+  std::vector<Ray> rays;
+  for (PatchId p = 1; p < s.patch_count(); ++p)
+    for (int r = 0; r < 40; ++r) {
+      const SurfacePoint sp = s.sample_point(p, rng.uniform(), rng.uniform());
+      const Vec3 n = r % 2 ? -sp.normal : sp.normal;
+      rays.push_back(Ray::leaving(sp, Frame::from_normal(n).to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()))));
+    }
+  std::vector<Hit> hits(rays.size());
+  rc->intersect(rays, hits);
+  std::map<HitKind, int> kinds;
+  int wrapped = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Hit h = rc->intersect(rays[i]);
+    ASSERT_EQ(h.kind, hits[i].kind) << i;
+    ASSERT_EQ(h.patch, hits[i].patch) << i;
+    // Its own disc only as an image in another tile, reached across a wall.
+    if (h.patch == rays[i].exclude_patch) ASSERT_GT(h.wraps, 0u) << i;
+    ASSERT_EQ(h.side, hits[i].side) << i;
+    ASSERT_EQ(h.wraps, hits[i].wraps) << i;
+    ASSERT_EQ(h.image_dx, hits[i].image_dx) << i;
+    ASSERT_EQ(h.image_dy, hits[i].image_dy) << i;
+    ASSERT_NEAR(h.distance, hits[i].distance, 1e-6 * (1 + h.distance)) << i;
+    ++kinds[h.kind];
+    wrapped += h.wraps > 0;
+  }
+  // Not trivially one kind of ending: hits, escapes to the sky, and walls crossed.
+  EXPECT_GT(kinds[HitKind::patch], 1000);
+  EXPECT_GT(kinds[HitKind::sky], 1000);
+  EXPECT_GT(wrapped, 100);
 }

@@ -209,21 +209,27 @@ struct Caster final : SegmentCaster {
     return rh;
   }
 
+  // The hit Embree found (primitive ids, distance, geometric normal as Embree gives it: cross(v1 - v0, v2 - v0)
+  // or the disc's normal, in the frame of an instance's prototype).
+  SegmentHit to_hit(unsigned inst, unsigned geom, unsigned prim, float t, const Vec3f& ng) const {
+    SegmentHit hit;
+    hit.t = t;
+    hit.ng = ng;
+    resolve(inst, geom, prim, hit, hit.dx, hit.dy);
+    if (inst != RTC_INVALID_GEOMETRY_ID) {
+      const Instance& in = instances[inst - geom_first_instance];
+      if (in.copy) hit.ng = Vec3f(source->copies()[in.first].placement.rotation * Vec3(hit.ng));
+    }
+    return hit;
+  }
+
   bool intersect(const Vec3& o, const Vec3& d, double tfar, const Exclusion& ex, SegmentHit& hit) const override {
     Context ctx;
     init_context(ctx, ex);
     RTCRayHit rh = make_ray(o, d, tfar);
     rtcIntersect1(scene, &ctx.base, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-    hit = SegmentHit{};
-    hit.t = rh.ray.tfar;
-    hit.ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};  // Embree: cross(v1 - v0, v2 - v0), or the disc's normal
-    resolve(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, hit, hit.dx, hit.dy);
-    // An instance's normal comes in the frame of its prototype.
-    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
-      const Instance& in = instances[rh.hit.instID[0] - geom_first_instance];
-      if (in.copy) hit.ng = Vec3f(source->copies()[in.first].placement.rotation * Vec3(hit.ng));
-    }
+    hit = to_hit(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
     return true;
   }
 
@@ -235,14 +241,9 @@ struct Caster final : SegmentCaster {
     return rh.ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
   }
 
-  void occluded(std::span<const Segment> segments, const Exclusion& ex, std::span<std::uint8_t> blocked) const override {
-    SYLVA_CHECK(segments.size() <= kPacket && blocked.size() == segments.size(), "{} segments, {} results in a packet of {}",
-                segments.size(), blocked.size(), kPacket);
-    Context ctx;
-    init_context(ctx, ex);
-    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRay16 rays;
-    alignas(64) int valid[kPacket];
+  // The segments in the lanes of a packet, and the lanes in use (-1) or not (0: given the first segment).
+  static void fill_packet(std::span<const Segment> segments, RTCRay16& rays, int* valid) {
+    SYLVA_CHECK(!segments.empty() && segments.size() <= kPacket, "{} segments in a packet of {}", segments.size(), kPacket);
     for (std::size_t i = 0; i < kPacket; ++i) {
       const bool used = i < segments.size();
       valid[i] = used ? -1 : 0;
@@ -261,8 +262,44 @@ struct Caster final : SegmentCaster {
       rays.id[i] = one.id;
       rays.flags[i] = one.flags;
     }
+  }
+
+  void occluded(std::span<const Segment> segments, const Exclusion& ex, std::span<std::uint8_t> blocked) const override {
+    SYLVA_CHECK(blocked.size() == segments.size(), "{} segments, {} results", segments.size(), blocked.size());
+    Context ctx;
+    init_context(ctx, ex);
+    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRay16 rays;
+    alignas(64) int valid[kPacket];
+    fill_packet(segments, rays, valid);
     rtcOccluded16(valid, scene, &ctx.base, &rays);
     for (std::size_t i = 0; i < segments.size(); ++i) blocked[i] = rays.tfar[i] < 0.0f ? 1 : 0;
+  }
+
+  void intersect(std::span<const Segment> segments, const Exclusion& ex, std::span<SegmentHit> hits,
+                 std::span<std::uint8_t> found) const override {
+    SYLVA_CHECK(hits.size() == segments.size() && found.size() == segments.size(), "{} segments, {} hits, {} results",
+                segments.size(), hits.size(), found.size());
+    Context ctx;
+    init_context(ctx, ex);
+    // Rays of one patch in one wedge of directions, traced as incoherent (the coherent flag measured 10%
+    // slower on the HET04 crowns).
+    ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) int valid[kPacket];
+    fill_packet(segments, rh.ray, valid);
+    for (std::size_t i = 0; i < kPacket; ++i) {
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene, &ctx.base, &rh);
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      found[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID ? 1 : 0;
+      if (found[i])
+        hits[i] = to_hit(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i],
+                         {rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]});
+    }
   }
 
   std::size_t primitive_count() const override { return primitives; }

@@ -70,7 +70,8 @@ struct RadiosityPeak {
 //   exchanged it holds its rays as (receiver, source) pairs both sent and received: 16 bytes a ray.
 // - it iterates over its lists with four per-side arrays of doubles (irradiance, exitance, the order's
 //   exitance and its flux; over several ranks every rank holds them whole, and one more to share them), and
-//   the last step in floats when the series is accelerated.
+//   the last step in floats when the series is accelerated (counted for every band, an upper bound: only the
+//   bands that converge slowly take steps, the NIR of a canopy, and the others hold none).
 // - at the end, the solution's four (with E_dir and B1), and with R >= 2 replicates each one's exitance and
 //   B1 for the BRF; the lists are released unless the run keeps them (a sweep).
 // Between replicates the sum's irradiance and each earlier replicate's exitance are held (the mean exitance is

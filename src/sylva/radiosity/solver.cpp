@@ -135,7 +135,10 @@ class HitListIteration {
       if (m_residual[k] >= tolerance) {
         active.push_back(k);
         m_w[k] = m_accelerate ? m_steps[k].next(sums[k], sums[2 * m_nb + k]) : 1.0;
-        if (m_steps[k].rho() > 0 && m_d.empty()) m_d.assign(2 * m_n * m_nb, 0.0f);
+        if (m_steps[k].rho() > 0 && m_d[k].empty()) {
+          m_d[k].assign(2 * m_n, 0.0f);
+          m_stepping = true;
+        }
         continue;
       }
       if (leaves.empty()) leaves = leaving();
@@ -160,7 +163,7 @@ class HitListIteration {
     // The step d = w r + (w - 1) d_before (d = r for a plain order) is added to the solution, and r - d kept
     // for the next residual (gather); each ray of side s carries d_s A_s / K_s. The step is kept for the next
     // in a float: any d_before keeps the residual exact, as long as the d added is the d sent.
-    const bool steps = !m_d.empty();
+    const bool steps = m_stepping;
     const auto escaped = sum_own_patches(2 * na, [&](std::size_t j, double* out) {
       for (std::size_t l = 2 * j; l < 2 * j + 2; ++l) {
         const std::size_t slot = 2 * m_first + l;
@@ -168,11 +171,12 @@ class HitListIteration {
         const double w = k_rays ? m_area[j] / k_rays : 0.0;
         const double sky = m_ff.sky_at(slot), lost = m_ff.lost_at(slot);
         for (std::size_t a = 0; a < na; ++a) {
-          const std::size_t i = l * m_nb + m_active[a];
-          const double omega = m_w[m_active[a]];
-          const double d = omega == 1.0 ? m_db[i] : omega * m_db[i] + (omega - 1) * double(m_d[i]);
+          const std::uint32_t k = m_active[a];
+          const std::size_t i = l * m_nb + k;
+          const double omega = m_w[k];
+          const double d = omega == 1.0 ? m_db[i] : omega * m_db[i] + (omega - 1) * double(m_d[k][l]);
           if (steps) {
-            m_d[i] = float(d);
+            if (!m_d[k].empty()) m_d[k][l] = float(d);
             m_db[i] -= d;
           }
           m_exitance[i] += d;
@@ -213,7 +217,7 @@ class HitListIteration {
           for (const std::uint32_t k : m_active) m_exitance[l * m_nb + k] += m_db[l * m_nb + k];
       });
     for (std::vector<double>* v : {&m_db, &m_flux}) std::vector<double>().swap(*v);
-    std::vector<float>().swap(m_d);
+    for (std::vector<float>& d : m_d) std::vector<float>().swap(d);
     m_sol.exitance = to_sides(std::move(m_exitance));
     m_sol.irradiance = to_sides(std::move(m_irradiance));
   }
@@ -320,7 +324,7 @@ class HitListIteration {
   template <std::size_t NA>
   void gather() {
     const std::size_t first = m_part.first_chunk(), chunk = m_part.blocks().chunk(), na = m_active.size();
-    const bool steps = !m_d.empty();
+    const bool steps = m_stepping;
     parallel_for_chunks(m_part.last_chunk() - first, 8, [&](std::size_t b, std::size_t e, std::size_t) {
       std::vector<double> dh(2 * m_nb, 0.0), acc(na), before(steps ? 2 * m_nb : 0);
       const std::size_t lo = std::max(m_first, (first + b) * chunk) - m_first;
@@ -373,7 +377,9 @@ class HitListIteration {
   bool m_accelerate;
   std::vector<ChebyshevSteps> m_steps = std::vector<ChebyshevSteps>(m_nb);
   std::vector<double> m_w = std::vector<double>(m_nb, 1.0);  // per band, the current step's weight
-  std::vector<float> m_d;  // per own slot and band, the last step (once a band takes Chebyshev steps)
+  // Per band, once it takes Chebyshev steps, per own slot: its last step (a band that stays plain holds none).
+  std::vector<std::vector<float>> m_d = std::vector<std::vector<float>>(m_nb);
+  bool m_stepping = false;  // whether any band takes steps: then every band's residual is kept apart from its step
   std::vector<double> m_area;      // of this rank's patches
   std::vector<double> m_re;        // per own slot, 1 / (1 - returned fraction), or empty
   // Per own slot and band: the solution's irradiance and exitance, and the current order's exitance.

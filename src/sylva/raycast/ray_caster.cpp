@@ -68,8 +68,12 @@ class PeriodicRayCaster final : public RayCaster {
       for (std::size_t q = 0; q < n; ++q) {
         const Ray& ray = rays[lanes[q].ray];
         Hit& h = hits[lanes[q].ray];
-        if (found[q]) h = to_hit(found_hits[q], segments[q].origin, ray.direction, lanes[q].t_acc, 0);
-        else if (!ended(lanes[q].exit, lanes[q].left, ray.direction, 0, h)) h = intersect(ray);
+        if (found[q]) {
+          h = to_hit(found_hits[q], segments[q].origin, ray.direction, lanes[q].t_acc, 0);
+        } else {
+          h = Hit{};
+          if (!ended(lanes[q].exit, lanes[q].left, ray.direction, 0, h)) h = intersect(ray);
+        }
       }
     });
   }

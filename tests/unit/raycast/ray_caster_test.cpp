@@ -269,7 +269,13 @@ TEST(RayCaster, BatchesOfRaysLeavingPatchesMatchSingleQueries) {
       const Vec3 n = r % 2 ? -sp.normal : sp.normal;
       rays.push_back(Ray::leaving(sp, Frame::from_normal(n).to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()))));
     }
-  std::vector<Hit> hits(rays.size());
+  // A vector that held other hits before: every field of every result is this batch's.
+  Hit stale;
+  stale.kind = HitKind::patch;
+  stale.patch = 7;
+  stale.distance = 3;
+  stale.wraps = 5;
+  std::vector<Hit> hits(rays.size(), stale);
   rc->intersect(rays, hits);
   std::map<HitKind, int> kinds;
   int wrapped = 0;
@@ -284,6 +290,7 @@ TEST(RayCaster, BatchesOfRaysLeavingPatchesMatchSingleQueries) {
     ASSERT_EQ(h.image_dx, hits[i].image_dx) << i;
     ASSERT_EQ(h.image_dy, hits[i].image_dy) << i;
     ASSERT_NEAR(h.distance, hits[i].distance, 1e-6 * (1 + h.distance)) << i;
+    ASSERT_EQ(h.point.x, hits[i].point.x) << i;
     ++kinds[h.kind];
     wrapped += h.wraps > 0;
   }

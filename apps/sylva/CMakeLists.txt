@@ -6,6 +6,7 @@ add_executable(sylva_cli
   cmd_lsystem.cpp
   cmd_goms.cpp
   cmd_report.cpp
+  cmd_options.cpp
   outputs.cpp
 )
 set_target_properties(sylva_cli PROPERTIES OUTPUT_NAME sylva)

@@ -31,6 +31,7 @@ Command add_scene_command(CLI::App& app, const GlobalOptions& global);
 Command add_lsystem_command(CLI::App& app, const GlobalOptions& global);
 Command add_goms_command(CLI::App& app, const GlobalOptions& global);
 Command add_report_command(CLI::App& app, const GlobalOptions& global);
+Command add_options_command(CLI::App& app, const GlobalOptions& global);
 
 // What `sylva report` and `sylva run --report` print about the report they wrote.
 void print_report_result(const ReportResult& result);

@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::add_lsystem_command(app, global));
   commands.push_back(cli::add_goms_command(app, global));
   commands.push_back(cli::add_report_command(app, global));
+  commands.push_back(cli::add_options_command(app, global));
 
   try {
     app.parse(argc, argv);

@@ -197,7 +197,8 @@ def without_run_specifics(j):
     built and which one a run used (each rank builds the scenes of its own block of combinations)."""
     if isinstance(j, dict):
         return {k: without_run_specifics(v) for k, v in j.items()
-                if k not in ("timing_s", "memory", "threads", "ranks", "form_factor_bytes", "exchanged_bytes", "scenes_built")
+                if k not in ("timing_s", "memory", "threads", "ranks", "form_factor_bytes", "exchanged_bytes", "scenes_built",
+                          "solvers_made")
                 and k != "seconds" and not k.endswith("_seconds") and not (k == "scene" and isinstance(v, int))}
     if isinstance(j, list):
         return [without_run_specifics(v) for v in j]

@@ -100,7 +100,7 @@ TEST(Elements, RadiosityOnATwoTriangleSoilAgreesWithPhotons) {
   // At the default quality: two replicates sharing 64 rays per side, 64 sun samples and the sensor's rays.
   const LargeFaces f;
   const Experiment x = f.load("  mesh: {file: soil.obj}", "");
-  ASSERT_EQ(x.replicates, 2);
+  ASSERT_EQ(x.setup.replicates, 2);
   const SolverRun radiosity = solve_and_sense(*make_solvers(x).front(), x, x.world);
   PhotonOptions po = x.photon;
   po.photons = 1 << 21;

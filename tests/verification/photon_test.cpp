@@ -388,7 +388,7 @@ TEST(Photon, AgreesWithRadiosityOnThePapersScenes) {
   for (const char* file : {"paper-aspen-soil.yaml", "paper-aspen-grass.yaml"}) {
     std::printf("%s\n", file);
     const Experiment x = load_experiment(std::filesystem::path(SYLVA_SOURCE_DIR) / "examples" / file);
-    ASSERT_EQ(x.replicates, 2);
+    ASSERT_EQ(x.setup.replicates, 2);
     const SolverRun rad = solve_and_sense(*make_solvers(x).front(), x, x.world);
     ASSERT_TRUE(rad.solution.radiosity && rad.solution.radiosity->converged);
     // The examples' sensor (65,536 rays per view in 32 batches) keeps every error bar within 0.002.

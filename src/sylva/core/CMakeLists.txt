@@ -13,6 +13,7 @@ add_library(sylva_core
   cancel.cpp
   distributed.cpp
   error.cpp
+  options.cpp
   progress.cpp
   resources.cpp
   parallel.cpp

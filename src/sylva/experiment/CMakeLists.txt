@@ -3,6 +3,7 @@ add_library(sylva_experiment
   crowns_file.cpp
   placement_input.cpp
   experiment.cpp
+  option_tables.cpp
   spectra_input.cpp
   plot.cpp
   run.cpp

@@ -82,7 +82,7 @@ RadiosityPeak radiosity_peak(const Experiment& x, std::uint64_t k, std::uint64_t
   const Scene& s = x.world.geometry();
   const std::uint64_t patches = s.patch_count(), sides = 2 * patches, bands = x.bands.size();
   const std::uint64_t array = sides * bands * sizeof(double);
-  const std::uint64_t replicates = std::uint64_t(x.replicates);
+  const std::uint64_t replicates = std::uint64_t(x.setup.replicates);
   const std::uint64_t r_n = std::uint64_t(ranks().size());
   const std::uint64_t rays = (emitting * k + r_n - 1) / r_n, target = sizeof(std::uint32_t);
   const std::uint64_t build = r_n > 1 ? rays * 2 * sizeof(std::uint64_t) : rays * target + sides * sizeof(std::uint32_t);
@@ -118,7 +118,7 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
   if (x.solver != SolverKind::photon) {
     const RadiosityOptions one = x.radiosity_replicate(0);
     const auto [nx, ny] = stratified_grid(one.form_factors.rays_per_side);
-    const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.replicates);
+    const std::uint64_t k = std::min(65535, nx * ny), replicates = std::uint64_t(x.setup.replicates);
     const std::uint64_t emitting = emitting_sides(x.world);
     const RadiosityPeak peak = radiosity_peak(x, k, emitting);
     e.form_factor_bytes = peak.form_factors;
@@ -152,7 +152,7 @@ std::string RunEstimate::summary(const ElementMap& elements) const {
 
 void check_run_memory(const Experiment& x, const OutputSelection& outputs) {
   const RunEstimate e = estimate_run(x, outputs);
-  const std::string replicates = x.replicates > 1 ? fmt::format(" in each of {} replicates", x.replicates) : "";
+  const std::string replicates = x.setup.replicates > 1 ? fmt::format(" in each of {} replicates", x.setup.replicates) : "";
   const std::string detail =
       x.solver == SolverKind::photon
           ? fmt::format("photon tallies {} for {} batches", format_bytes(e.photon_bytes), x.photon.batches())

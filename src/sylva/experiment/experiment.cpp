@@ -11,6 +11,7 @@
 #include <sylva/experiment/crowns_file.hpp>
 #include <sylva/experiment/scene_file.hpp>
 #include <sylva/experiment/spectra_input.hpp>
+#include <sylva/input/options_input.hpp>
 #include <sylva/radiative/replicates.hpp>
 
 namespace sylva {
@@ -167,8 +168,7 @@ Illumination read_light(YamlMap& top, const BandSet& bands) {
   Illumination light;
   if (top.has("sun")) {
     YamlMap s = top.map("sun");
-    light.sun_zenith_deg = s.get_number_or("zenith", 45, 0, 89);
-    light.sun_azimuth_deg = s.get_number_or("azimuth", 180, 0, 359.999999);
+    read_options(s, light, sun_options());
     if (s.has("irradiance")) {
       // One number a band, or one number for every band.
       const bool one = s.node()["irradiance"].IsScalar();
@@ -179,7 +179,10 @@ Illumination read_light(YamlMap& top, const BandSet& bands) {
       light.horizontal_irradiance = BandValues(v);
     }
   }
-  if (top.has("sky")) light.diffuse_fraction = top.map("sky").get_number_or("diffuse_fraction", 0, 0, 1);
+  if (top.has("sky")) {
+    YamlMap sky = top.map("sky");
+    read_options(sky, light, sky_options());
+  }
   light.validate(bands);
   return light;
 }
@@ -189,15 +192,8 @@ void read_solvers(YamlMap& top, Experiment& x) {
   x.radiosity.keep_form_factors = false;  // a run solves once (a sweep that solves again keeps them)
   if (top.has("radiosity")) {
     YamlMap r = top.map("radiosity");
-    x.radiosity.form_factors.rays_per_side = int(r.get_number_or("rays_per_side", 64, 1, 65025));
-    x.radiosity.sun_samples = int(r.get_number_or("sun_samples", 64, 1, 1 << 20));
-    x.radiosity.tolerance = r.get_number_or("tolerance", 1e-6, 1e-12, 0.1);
-    x.radiosity.max_iterations = int(r.get_number_or("max_iterations", 10000, 1, 1e7));
-    x.radiosity.accelerate = r.get_or<bool>("accelerate", true);
-    x.replicates = int(r.get_number_or("replicates", 2, 1, 64));
-    const std::string size = r.has("element_size") ? r.get<std::string>("element_size") : "auto";
-    if (size == "off") x.element_size = 0;
-    else if (size != "auto") x.element_size = r.get_number_or("element_size", 0, 1e-4, 1e4);
+    read_options(r, x.radiosity, radiosity_options());
+    read_options(r, x.setup, radiosity_setup_options());
   }
   const std::string solver = top.get_or<std::string>("solver", "radiosity");
   if (solver == "radiosity") x.solver = SolverKind::radiosity;
@@ -207,10 +203,7 @@ void read_solvers(YamlMap& top, Experiment& x) {
   x.photon.seed = x.seed;
   if (top.has("photon")) {
     YamlMap p = top.map("photon");
-    x.photon.photons = std::uint64_t(std::llround(p.get_number_or("photons", double(x.photon.photons), 32, 0x1.0p34)));
-    x.photon.photons_per_batch = int(p.get_number_or("photons_per_batch", x.photon.photons_per_batch, 16, 1 << 24));
-    x.photon.stream = std::uint64_t(std::llround(p.get_number_or("stream", 0, 0, 1e15)));
-    x.photon.max_scatterings = int(p.get_number_or("max_scatterings", x.photon.max_scatterings, 1, 1e9));
+    read_options(p, x.photon, photon_options());
   }
 }
 
@@ -222,15 +215,12 @@ void read_sensor(YamlMap& top, const Illumination& light, Experiment& x) {
     return;
   }
   YamlMap s = top.map("sensor");
-  const std::string type = s.get_or<std::string>("type", "orthographic");
-  if (type == "orthographic") x.sensor.projection = Projection::orthographic;
-  else if (type == "perspective") x.sensor.projection = Projection::perspective;
-  else s.fail("type", fmt::format("'{}' is not orthographic or perspective", type));
-  x.sensor.fov_deg = s.get_number_or("fov", 10, 1e-3, 89);
-  x.sensor.distance_m = s.get_number_or("distance", 100, 1e-3, 1e7);
-  x.sensor.rays_per_view = int(s.get_number_or("rays", 16384, 16, 1 << 26));
-  x.sensor.batches = int(s.get_number_or("batches", 16, 2, 1024));
-  x.sensor.gather_rays = int(s.get_number_or("final_gather", x.sensor.gather_rays, 0, 4096));
+  read_options(s, x.sensor, sensor_options());
+  try {
+    x.sensor.validate();
+  } catch (const InputError& e) {
+    throw InputError(s.where("batches"), e.what());
+  }
   set_views(x, read_views(s, light));
 }
 
@@ -250,19 +240,42 @@ void read_images(YamlMap& top, Experiment& x) {
   }
 }
 
-// Large patches split into elements (crown facets and trunks stay whole: their crown knows them by id).
-ElementMap split_into_elements(Scene& scene, const OpticalTable& optics, Experiment& x) {
-  // Leaves: the components that transmit light, decided once per component (not per patch).
-  std::vector<std::uint8_t> leaf(scene.components().size(), 0);
-  for (std::size_t c = 0; c < leaf.size(); ++c) {
+// What the geometry's finishing steps read besides the built scene: the sides each component's optics
+// make one-sided (a ground turned up) or transmitting (leaves, for the automatic element size), the sun
+// for crowns labelled by the paper's scheme, the seed (porous trials, the scheme's draws) and the element
+// size. Nothing else reaches them, so a world built from equal inputs over the same built scene is the same.
+struct GeometryInputs {
+  std::vector<std::uint8_t> one_sided, leaf;  // per component of the scene, ComponentId order
+  std::optional<std::pair<double, double>> sun;  // zenith, azimuth (degrees): paper-scheme crowns only
+  std::uint64_t seed = 1;
+  double element_size = -1;
+
+  bool operator==(const GeometryInputs&) const = default;
+};
+
+GeometryInputs geometry_inputs(const Scene& scene, const OpticalTable& optics, const SceneReport& report,
+                               const Illumination& light, const Experiment& x) {
+  GeometryInputs in;
+  for (std::size_t c = 0; c < scene.components().size(); ++c) {
     const ComponentOptics* o = optics.find(scene.component_name(ComponentId(c)));
+    bool transmits = false;
     if (o && !o->one_sided)
-      for (double t : o->front.transmittance) leaf[c] = leaf[c] || t > 0;
+      for (double t : o->front.transmittance) transmits = transmits || t > 0;
+    in.one_sided.push_back(o && o->one_sided);
+    in.leaf.push_back(transmits);
   }
-  const auto is_leaf = [&leaf](ComponentId c) { return leaf[c] != 0; };
-  x.element_size_m = x.element_size < 0 ? auto_element_size(scene, is_leaf) : x.element_size;
+  if (report.crowns && report.crowns->scheme == CrownScheme::paper) in.sun = std::pair{light.sun_zenith_deg, light.sun_azimuth_deg};
+  in.seed = x.seed;
+  in.element_size = x.setup.element_size;
+  return in;
+}
+
+// Large patches split into elements (crown facets and trunks stay whole: their crown knows them by id).
+ElementMap split_into_elements(Scene& scene, const GeometryInputs& in, SceneReport& report, double& element_size_m) {
+  const auto is_leaf = [&in](ComponentId c) { return in.leaf[c] != 0; };
+  element_size_m = in.element_size < 0 ? auto_element_size(scene, is_leaf) : in.element_size;
   std::vector<std::uint8_t> in_crown;
-  if (const CrownSet* crowns = x.scene_report.crowns.get()) {
+  if (const CrownSet* crowns = report.crowns.get()) {
     in_crown.assign(scene.patch_count(), 0);
     for (const Crown& c : crowns->crowns()) {
       std::fill(in_crown.begin() + c.first_facet, in_crown.begin() + c.end_facet, std::uint8_t(1));
@@ -270,8 +283,8 @@ ElementMap split_into_elements(Scene& scene, const OpticalTable& optics, Experim
     }
   }
   const auto outside_crowns = [&in_crown](PatchId p) { return in_crown.empty() || !in_crown[p]; };
-  ElementMap map = make_elements(scene, x.element_size_m, outside_crowns);
-  if (map.split()) x.scene_report.lines.push_back(describe_elements(map, x.element_size_m));
+  ElementMap map = make_elements(scene, element_size_m, outside_crowns);
+  if (map.split()) report.lines.push_back(describe_elements(map, element_size_m));
   return map;
 }
 
@@ -307,12 +320,11 @@ void check_materials(const Scene& scene, const OpticalTable& optics, const Scene
 
 // A ground material is one-sided: lit and seen from its front only, so a face whose front looks down
 // would be black. Such faces are turned up, and the scene's notes count them.
-void turn_ground_up(Scene& scene, const OpticalTable& optics, SceneReport& report) {
+void turn_ground_up(Scene& scene, const GeometryInputs& in, SceneReport& report) {
   std::vector<std::size_t> turned(scene.components().size(), 0);
   for (std::size_t i = 0; i < scene.patch_count(); ++i) {
     const Patch& p = scene.patch(PatchId(i));
-    const ComponentOptics* o = optics.find(scene.component_name(p.component));
-    if (!o || !o->one_sided || !(p.normal.z < 0)) continue;
+    if (!in.one_sided[p.component] || !(p.normal.z < 0)) continue;
     scene.flip_patch(PatchId(i));
     ++turned[p.component];
   }
@@ -322,33 +334,117 @@ void turn_ground_up(Scene& scene, const OpticalTable& optics, SceneReport& repor
                                          "from its front only)", scene.components()[c], turned[c]));
 }
 
-// The scene, then the materials (the ground the scene has decides their default kinds), then what the
-// crowns add to both; the radiative scene of all of it.
-RadiativeScene read_world(YamlMap& top, Experiment& x, const Illumination& light) {
-  Scene scene = build_scene(top.map("scene"), &x.scene_report);
-  const std::string& ground = x.scene_report.ground_component;
-  OpticalTable optics(x.bands);
+// The materials of a scene whose report is `report` (its ground decides their default kinds), with what
+// its crowns add; every component of the scene has one.
+OpticalTable read_optics(YamlMap& top, const Scene& scene, const BandSet& bands, SceneReport& report) {
+  OpticalTable optics(bands);
   YamlMap materials = top.map("materials");
-  for (const std::string& key : materials.keys()) optics.add(read_material(materials.map(key), key, x.bands, key == ground));
-  add_crown_optics(x.scene_report, optics);
-  check_materials(scene, optics, x.scene_report, materials);
-  turn_ground_up(scene, optics, x.scene_report);
-  finish_crowns(scene, x.scene_report, light, x.seed);  // the paper scheme's labels depend on the sun
-  ElementMap elements = split_into_elements(scene, optics, x);
-  return RadiativeScene(std::move(scene), std::move(optics), light, x.scene_report.crowns, x.seed, std::move(elements));
+  for (const std::string& key : materials.keys())
+    optics.add(read_material(materials.map(key), key, bands, key == report.ground_component));
+  add_crown_optics(report, optics);
+  check_materials(scene, optics, report, materials);
+  return optics;
+}
+
+// The geometry's last steps over a built scene: ground turned up, the paper scheme's labels, elements.
+RadiativeScene finish_world(Scene scene, OpticalTable optics, const Illumination& light, const GeometryInputs& in,
+                            SceneReport& report, double& element_size_m) {
+  turn_ground_up(scene, in, report);
+  finish_crowns(scene, report, light, in.seed);  // the paper scheme's labels depend on the sun
+  ElementMap elements = split_into_elements(scene, in, report, element_size_m);
+  return RadiativeScene(std::move(scene), std::move(optics), light, report.crowns, in.seed, std::move(elements));
 }
 
 }  // namespace
 
-Experiment parse_experiment(const std::string& text, const std::string& name) {
-  return parse_experiment(YamlMap::load_string(text, name).node(), text, name);
+// The last world a BuildCache's builds made, and what it was made from.
+struct BuildCache::Entry {
+  ReadLog reads;               // what building the scene read of the file
+  SceneReport built_report;    // the report of build_scene alone
+  GeometryInputs inputs;
+  std::vector<std::string> finish_lines;  // what the finishing steps added to the report
+  double element_size_m = 0;
+  RadiativeScene world;
+};
+
+BuildCache::BuildCache() = default;
+BuildCache::~BuildCache() = default;
+
+void BuildCache::keep(std::unique_ptr<Entry> entry) {
+  m_last = std::move(entry);
+  ++m_scenes_built;
 }
 
-Experiment parse_experiment(const YAML::Node& root, const std::string& text, const std::string& name) {
+namespace {
+
+// The scene, then the materials (the ground the scene has decides their default kinds), then what the
+// crowns add to both; the radiative scene of all of it. With a cache, the last world's geometry is reused
+// when building the scene would read the same values (ReadLog) and its finishing steps the same inputs.
+RadiativeScene read_world(YamlMap& top, Experiment& x, const Illumination& light, BuildCache* cache) {
+  BuildCache::Entry* last = cache ? cache->last() : nullptr;
+  if (last && last->reads.same_in(top.node())) {
+    x.scene_report = last->built_report;
+    const Scene& built = last->world.geometry();
+    OpticalTable optics = read_optics(top, built, x.bands, x.scene_report);
+    if (geometry_inputs(built, optics, x.scene_report, light, x) == last->inputs) {
+      x.scene_report.lines.insert(x.scene_report.lines.end(), last->finish_lines.begin(), last->finish_lines.end());
+      x.element_size_m = last->element_size_m;
+      return last->world.with_sources(std::move(optics), light);
+    }
+  }
+  auto entry = std::make_unique<BuildCache::Entry>();
+  Scene scene;
+  {
+    ReadScope scope(top, entry->reads);
+    scene = build_scene(top.map("scene"), &x.scene_report);
+  }
+  entry->built_report = x.scene_report;
+  OpticalTable optics = read_optics(top, scene, x.bands, x.scene_report);
+  entry->inputs = geometry_inputs(scene, optics, x.scene_report, light, x);
+  const std::size_t lines = x.scene_report.lines.size();
+  RadiativeScene world = finish_world(std::move(scene), std::move(optics), light, entry->inputs, x.scene_report, x.element_size_m);
+  if (!cache) return world;
+  entry->finish_lines.assign(x.scene_report.lines.begin() + std::ptrdiff_t(lines), x.scene_report.lines.end());
+  entry->element_size_m = x.element_size_m;
+  entry->world = world;
+  cache->keep(std::move(entry));
+  return world;
+}
+
+}  // namespace
+
+ExperimentSpec ExperimentSpec::parse(const std::string& text, const std::string& file) {
+  ExperimentSpec spec;
+  spec.root = YamlMap::load_string(text, file).node();
+  spec.text = text;
+  spec.file = file;
+  return spec;
+}
+
+ExperimentSpec ExperimentSpec::load(const std::filesystem::path& file) {
+  // A folder or a device is refused by name; the YAML tree takes many times the text.
+  ExperimentSpec spec = parse(read_text_file(file, 16.0), file.string());
+  spec.path = file;
+  return spec;
+}
+
+bool ExperimentSpec::is_sweep() const { return root.IsMap() && root["sweep"]; }
+
+std::string ExperimentSpec::name() const {
+  return path.empty() ? std::string() : path.stem().string();
+}
+
+Experiment build(const ExperimentSpec& spec, BuildCache* cache) {
   Experiment x;
-  x.source = text;
-  YamlMap top = YamlMap::from_node(root, name);
-  if (top.has("sweep")) top.mark_read("sweep");  // read by the sweep runner (experiment/sweep.hpp)
+  x.source = spec.text;
+  x.path = spec.path;
+  x.name = spec.name();
+  // Relative paths inside the file (meshes) resolve against its folder: YamlMap does it from the name.
+  YamlMap top = YamlMap::from_node(spec.root, spec.file);
+  if (top.has("sweep")) {  // read by the sweep runner (experiment/sweep.hpp)
+    top.mark_read("sweep");
+    x.sweep_section = top.where("sweep");
+  }
   const long long seed = top.get_or<long long>("seed", 1);
   if (seed < 0) top.fail("seed", fmt::format("{} is negative", seed));
   x.seed = std::uint64_t(seed);
@@ -367,19 +463,39 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& text, con
   for (const char* later : {"scene", "materials"})
     if (top.has(later)) top.mark_read(later);
   top.finish();
-  x.world = read_world(top, x, light);
+  x.world = read_world(top, x, light, cache);
   top.finish();
   return x;
 }
 
-Experiment load_experiment(const std::filesystem::path& file) {
-  // A folder or a device is refused by name; the YAML tree takes many times the text.
-  const std::string text = read_text_file(file, 16.0);
-  // Relative paths inside the file (meshes) resolve against its folder: YamlMap does it from the name.
-  Experiment x = parse_experiment(text, file.string());
-  x.path = file;
-  x.name = file.stem().string();
-  return x;
+Experiment parse_experiment(const std::string& text, const std::string& name) {
+  return build(ExperimentSpec::parse(text, name));
+}
+
+Experiment load_experiment(const std::filesystem::path& file) { return build(ExperimentSpec::load(file)); }
+
+std::span<const Option<RadiositySetup>> radiosity_setup_options() {
+  using O = RadiositySetup;
+  static constexpr OptionKeyword sizes[] = {{"auto", -1}, {"off", 0}};
+  static const Option<O> rows[] = {
+      {{"replicates", OptionKind::integer, 1, 64, "solutions",
+        "independent radiosity solutions that share the run's `rays_per_side` and `sun_samples` (each K/R and S/R, "
+        "rounded up to a full stratification grid, from its own random streams; solved one at a time, so the cost and "
+        "memory are about one solution's): outputs are their mean, and the BRF `stderr` adds the solution's noise, "
+        "from the replicates' differences along the same sensor rays, to the sensor's (docs/physics.md, \"Elements, "
+        "and the error bars of the solution\"); with 1 the stderr is the sensor's alone and leaves out the solution's "
+        "noise (0.15% in the NIR on a 2 m tile of 5 cm leaves, against the sensor's 0.18%)"},
+       SYLVA_OPTION_FIELD(O, replicates)},
+      {{"element_size", OptionKind::real, 1e-4, 1e4, "m",
+        "patches larger than this (squared: the element area) are split into triangular elements, each with its own "
+        "sunlit fraction, form-factor rays and exitance, for every solver; `auto` is twice the leaf size (the square "
+        "root of the area-weighted median area of the patches of transmitting components), `off` splits nothing. Crown "
+        "facets and trunks stay whole. patches.csv sums the elements of each input patch; scene.ply shows the elements. "
+        "The summary line `elements: ...` says what was split",
+        {}, sizes},
+       SYLVA_OPTION_FIELD(O, element_size)},
+  };
+  return rows;
 }
 
 namespace {
@@ -390,8 +506,8 @@ int share(int total, int replicates) { return (total + replicates - 1) / replica
 
 RadiosityOptions Experiment::radiosity_replicate(int r) const {
   RadiosityOptions o = radiosity;
-  o.form_factors.rays_per_side = share(radiosity.form_factors.rays_per_side, replicates);
-  o.sun_samples = share(radiosity.sun_samples, replicates);
+  o.form_factors.rays_per_side = share(radiosity.form_factors.rays_per_side, setup.replicates);
+  o.sun_samples = share(radiosity.sun_samples, setup.replicates);
   o.form_factors.seed = replicate_seed(radiosity.form_factors.seed, r);
   return o;
 }

@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <span>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +35,20 @@ const char* view_layout_name(ViewLayout layout);  // "plane", "hemisphere", "lis
 // Which solver a run uses: the radiosity model, photon tracing (docs/photon.md), or both side by side.
 enum class SolverKind { radiosity, photon, both };
 
+// What the `radiosity:` section sets beside the solver's own options (RadiosityOptions).
+struct RadiositySetup {
+  // R independent radiosity solutions (form factors and sunlit fractions from other streams, each with
+  // 1/R of the rays) whose spread puts the solution's noise in the BRF's standard error; 1: the sensor's
+  // error alone (radiative/replicates.hpp).
+  int replicates = 2;
+  // Patches larger than this (m, squared) are split into elements for every solver (scene/elements.hpp);
+  // < 0: automatic (auto_element_size), 0: off.
+  double element_size = -1;
+
+  bool operator==(const RadiositySetup&) const = default;
+};
+std::span<const Option<RadiositySetup>> radiosity_setup_options();
+
 struct Experiment {
   std::string name;          // the file's stem
   std::filesystem::path path;
@@ -43,13 +59,8 @@ struct Experiment {
   RadiativeScene world;
   SolverKind solver = SolverKind::radiosity;
   RadiosityOptions radiosity;
-  // radiosity.element_size: patches larger than this (m, squared) are split into elements for every
-  // solver (scene/elements.hpp); < 0: automatic (auto_element_size), 0: off. element_size_m is the size used.
-  double element_size = -1, element_size_m = 0;
-  // radiosity.replicates: R independent radiosity solutions (form factors and sunlit fractions from other
-  // streams, each with 1/R of the rays) whose spread puts the solution's noise in the BRF's standard
-  // error; 1: the sensor's error alone (radiative/replicates.hpp).
-  int replicates = 2;
+  RadiositySetup setup;
+  double element_size_m = 0;  // the element size used (setup.element_size, or the automatic one)
   PhotonOptions photon;
   BrfSensorOptions sensor;
   std::vector<ViewDirection> views;
@@ -57,6 +68,9 @@ struct Experiment {
   double grid_zenith_step = 5, grid_azimuth_step = 15;  // hemisphere: the grid's spacing, degrees
   std::vector<ImageSpec> images;
   OutputSelection outputs;  // `outputs:`; empty names: the default (experiment/outputs.hpp)
+  // Where the file's `sweep:` section is, if it has one: its scene and settings are the sweep's base
+  // values, which run_experiment refuses to run as if they were the experiment (run_sweep runs it).
+  std::optional<SourceLocation> sweep_section;
   SceneReport scene_report;
 
   // Replicate r in [0, replicates): 1/R of the form-factor rays per side and of the sun samples (rounded
@@ -65,10 +79,51 @@ struct Experiment {
   RadiosityOptions radiosity_replicate(int r) const;
 };
 
-// Reads and validates a whole experiment; InputError names file:line:column, key and value.
+// An experiment as its file (or a dict) gives it, before anything is built or checked: the YAML tree,
+// each value with its source location, and the text it came from (pbrt-v4's parsed scene description).
+// build() reads and checks it and assembles the world; a sweep varies it (experiment/sweep.hpp).
+struct ExperimentSpec {
+  YAML::Node root;
+  std::string text;  // the file's text, kept in run.json
+  std::string file;  // names it in messages and anchors relative paths ("exp.yaml", "<dict>")
+  std::filesystem::path path;  // the file read, if any
+
+  // InputError with the parser's line and column on a syntax error; IoError when the file cannot be read.
+  static ExperimentSpec parse(const std::string& text, const std::string& file);
+  static ExperimentSpec load(const std::filesystem::path& file);
+  bool is_sweep() const;    // whether it has a `sweep:` section
+  std::string name() const;  // the file's stem, or empty
+};
+
+// What consecutive builds may reuse (a sweep's combinations): the last world's geometry with its caster,
+// taken again when building the scene would read the same values of the file (input/yaml_input.hpp,
+// ReadLog) and the geometry's finishing steps would get the same inputs (the components' sidedness and
+// transmission, the sun for paper-scheme crowns, the seed, the element size). Optics and light are read
+// afresh by every build.
+class BuildCache {
+ public:
+  BuildCache();
+  ~BuildCache();
+  BuildCache(const BuildCache&) = delete;
+  BuildCache& operator=(const BuildCache&) = delete;
+  std::size_t scenes_built() const { return m_scenes_built; }
+
+  // The last world and what made it (defined where worlds are built); keep() replaces it.
+  struct Entry;
+  Entry* last() const { return m_last.get(); }
+  void keep(std::unique_ptr<Entry> entry);
+
+ private:
+  std::unique_ptr<Entry> m_last;
+  std::size_t m_scenes_built = 0;
+};
+
+// Reads and checks the whole specification, then assembles the world (reusing the cache's where that is
+// valid). InputError names file:line:column, key and value; every unknown key is reported at once.
+Experiment build(const ExperimentSpec& spec, BuildCache* cache = nullptr);
+
+// build() of a file or a text.
 Experiment load_experiment(const std::filesystem::path& file);
 Experiment parse_experiment(const std::string& text, const std::string& name);
-// The same from an already parsed (and possibly modified) document; `text` is kept as the source.
-Experiment parse_experiment(const YAML::Node& root, const std::string& text, const std::string& name);
 
 }  // namespace sylva

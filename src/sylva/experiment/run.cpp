@@ -258,6 +258,35 @@ const char* solver_kind_name(SolverKind k) {
 }
 
 
+// The values of an options struct by key, as the file writes them: numbers, booleans, and names for
+// choices and keywords ("perspective", "auto").
+template <class S> void add_options(nlohmann::ordered_json& j, const S& s, std::span<const Option<S>> table) {
+  for (const OptionValue& v : option_values(s, table)) {
+    const OptionInfo& row = *v.info;
+    const std::string key(row.key);
+    const bool named = row.kind == OptionKind::choice ||
+                       std::any_of(row.keywords.begin(), row.keywords.end(), [&](const OptionKeyword& k) { return k.value == v.value; });
+    if (named) j[key] = row.format(v.value);
+    else if (row.kind == OptionKind::boolean) j[key] = v.value != 0;
+    else if (row.kind == OptionKind::integer) j[key] = static_cast<long long>(v.value);
+    else j[key] = v.value;
+  }
+}
+
+// Every value of the option tables the run used, section by section (docs/experiment.md).
+nlohmann::ordered_json options_json(const Experiment& x) {
+  nlohmann::ordered_json j;
+  add_options(j["sun"], x.world.light(), sun_options());
+  add_options(j["sky"], x.world.light(), sky_options());
+  if (x.solver != SolverKind::photon) {
+    add_options(j["radiosity"], x.radiosity, radiosity_options());
+    add_options(j["radiosity"], x.setup, radiosity_setup_options());
+  }
+  if (x.solver != SolverKind::radiosity) add_options(j["photon"], x.photon, photon_options());
+  add_options(j["sensor"], x.sensor, sensor_options());
+  return j;
+}
+
 nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   const Scene& scene = x.world.geometry();
   nlohmann::ordered_json j;
@@ -271,6 +300,7 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   for (std::size_t c = 0; c < scene.components().size(); ++c) area[scene.components()[c]] = scene.area_index(ComponentId(c));
   j["scene"]["area_index"] = area;
   j["solver"] = solver_kind_name(x.solver);
+  j["options"] = options_json(x);
   if (const SolverRun* p = res.photon()) {
     const PhotonReport& r = *p->solution.photon;
     j["photon"] = {{"photons", r.photons}, {"batches", r.batches}, {"stream", x.photon.stream},
@@ -279,7 +309,7 @@ nlohmann::ordered_json run_json(const Experiment& x, const RunResult& res) {
   }
   const RadiosityReport r = res.primary().solution.radiosity.value_or(RadiosityReport{});
   if (res.primary().solution.radiosity)
-    j["radiosity"] = {{"replicates", x.replicates}, {"rays_per_side", r.rays_per_side}, {"form_factor_rays", r.form_factor_rays},
+    j["radiosity"] = {{"replicates", x.setup.replicates}, {"rays_per_side", r.rays_per_side}, {"form_factor_rays", r.form_factor_rays},
                       {"buried_rays", r.buried_rays}, {"sun_rays", r.sun_rays}, {"iterations", r.iterations},
                       {"accelerate", x.radiosity.accelerate}, {"chebyshev_rho", r.chebyshev_rho}, {"converged", r.converged},
                       {"residual", r.residual}, {"form_factor_bytes", r.form_factor_bytes},
@@ -318,11 +348,11 @@ const SolverRun* RunResult::photon() const {
 std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& x) {
   std::vector<std::unique_ptr<Solver>> out;
   if (x.solver != SolverKind::photon) {
-    if (x.replicates < 2) {
+    if (x.setup.replicates < 2) {
       out.push_back(std::make_unique<RadiositySolver>(x.radiosity));
     } else {
       std::vector<RadiosityOptions> replicates;
-      for (int r = 0; r < x.replicates; ++r) replicates.push_back(x.radiosity_replicate(r));
+      for (int r = 0; r < x.setup.replicates; ++r) replicates.push_back(x.radiosity_replicate(r));
       out.push_back(std::make_unique<ReplicatedRadiositySolver>(replicates));
     }
   }
@@ -330,38 +360,22 @@ std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& x) {
   return out;
 }
 
-namespace {
-
-SolverRun sense(Solver& solver, const std::vector<ViewDirection>& views, const BrfSensorOptions& sensor,
-                const RadiativeScene& scene) {
+SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
   const auto t0 = Clock::now();
   SolverRun run;
-  run.solution = solver.solve(scene, views);
+  run.solution = solver.solve(scene, x.views);
   if (!run.solution.brf_estimates.empty()) {
     run.brf = run.solution.brf_estimates;
     run.seconds_brf = since(t0);
     return run;
   }
+  // One BRF with the whole sensor budget; over replicates, it also follows each replicate along the same
+  // rays for the solution's noise.
   const auto t1 = Clock::now();
-  run.brf = compute_brf(scene, run.solution, views, sensor);
+  run.brf = compute_brf(scene, run.solution, x.views, x.sensor, solver.replicates());
+  if (!solver.replicates().empty()) add_solution_noise(run.brf);
   run.seconds_brf = since(t1);
   return run;
-}
-
-}  // namespace
-
-SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
-  auto* replicated = dynamic_cast<ReplicatedRadiositySolver*>(&solver);
-  if (!replicated) return sense(solver, x.views, x.sensor, scene);
-  // One BRF over the replicates' mean with the whole sensor budget, which also follows each replicate
-  // along the same rays for the solution's noise.
-  SolverRun out;
-  out.solution = replicated->solve(scene, x.views);
-  const auto t0 = Clock::now();
-  out.brf = compute_brf(scene, out.solution, x.views, x.sensor, replicated->replicates());
-  add_solution_noise(out.brf);
-  out.seconds_brf = since(t0);
-  return out;
 }
 
 std::string brf_csv_header(const std::string& prefix) {
@@ -384,17 +398,23 @@ void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const s
   write_text(path, brf_csv_header() + brf_csv_rows(x.bands, brf));
 }
 
-std::string energy_csv(const BandSet& bands, const EnergyBudget& e) {
-  std::string s = "band,wavelength_nm,incident_w,nominal_incident_w,albedo";
+std::string energy_csv_header(const EnergyBudget& e, const std::string& prefix) {
+  std::string s = prefix + "band,wavelength_nm,incident_w,nominal_incident_w,albedo";
   for (const auto& c : e.components) s += ",absorbed_" + c;
   s += ",lost,unconverged,closure";
   if (e.has_stderr()) {
     s += ",albedo_stderr";
     for (const auto& c : e.components) s += ",absorbed_" + c + "_stderr";
   }
-  s += "\n";
+  return s + "\n";
+}
+
+std::string energy_csv(const BandSet& bands, const EnergyBudget& e) { return energy_csv_header(e) + energy_csv_rows(bands, e); }
+
+std::string energy_csv_rows(const BandSet& bands, const EnergyBudget& e, const std::string& prefix) {
+  std::string s;
   for (std::size_t b = 0; b < bands.size(); ++b) {
-    fmt::format_to(std::back_inserter(s), "{},{:g},{:.9g},{:.9g},{:.7f}", bands[b].name, bands[b].centre_nm, e.incident[b],
+    fmt::format_to(std::back_inserter(s), "{}{},{:g},{:.9g},{:.9g},{:.7f}", prefix, bands[b].name, bands[b].centre_nm, e.incident[b],
                    e.nominal_incident[b], e.albedo(b));
     for (std::size_t c = 0; c < e.components.size(); ++c) fmt::format_to(std::back_inserter(s), ",{:.7f}", e.absorbed_fraction(c, b));
     fmt::format_to(std::back_inserter(s), ",{:.3e},{:.3e},{:.3e}", e.lost[b] / e.incident[b], e.unconverged[b] / e.incident[b],
@@ -427,6 +447,9 @@ std::vector<std::string> planned_outputs(const Experiment& x, const RunOptions& 
 }
 
 RunResult run_experiment(const Experiment& x, const RunOptions& o) {
+  if (x.sweep_section)
+    throw InputError(*x.sweep_section, "sweep: this file is a sweep; run_sweep (sylva run, sylva.run_sweep) runs its "
+                                       "combinations, and a single run would run its base values only");
   check_run_memory(x, o.outputs_of(x));  // refuse up front, before the folder is touched
   const auto t0 = Clock::now();
   // Over several ranks (core/distributed.hpp) every rank solves its share and holds the whole result; rank 0

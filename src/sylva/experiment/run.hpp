@@ -75,6 +75,9 @@ void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const s
 
 // The energy table of a run: band,wavelength_nm,incident_w,nominal_incident_w,albedo,absorbed_<component>...,
 // lost,unconverged,closure, and with a Monte Carlo budget albedo_stderr and absorbed_<component>_stderr.
+// A sweep starts the header and every row with its swept keys and values (`prefix`, ending in a comma).
 std::string energy_csv(const BandSet& bands, const EnergyBudget& energy);
+std::string energy_csv_header(const EnergyBudget& energy, const std::string& prefix = "");
+std::string energy_csv_rows(const BandSet& bands, const EnergyBudget& energy, const std::string& prefix = "");
 
 }  // namespace sylva

@@ -24,6 +24,63 @@ using Clock = std::chrono::steady_clock;
 // An experiment file's text; the YAML tree of it takes many times the text.
 std::string read_text(const std::filesystem::path& file) { return read_text_file(file, 16.0); }
 
+// One step of a swept key path: `plants` or `plants[0]` (a key, then an entry of the list it holds).
+struct KeyStep {
+  std::string key;
+  std::optional<std::size_t> index;
+};
+
+std::vector<KeyStep> key_steps(const std::string& path) {
+  std::vector<KeyStep> steps;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) {
+    KeyStep s;
+    const std::size_t open = p.find('[');
+    s.key = p.substr(0, open);
+    if (open != std::string::npos) {
+      const std::string inside = p.substr(open + 1, p.size() - open - 2);
+      if (p.back() != ']' || inside.empty() || inside.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(fmt::format("'{}' is not a key or key[index]", p));
+      s.index = std::stoul(inside);
+    }
+    steps.push_back(std::move(s));
+  }
+  return steps;
+}
+
+// Sets a key path of a YAML document (`sun.zenith`, `scene.plants[0].lai`) to a value, creating missing
+// mappings; a list entry must exist. Whether it can depends on the path alone, not on the value.
+void set_path(YAML::Node root, const std::string& path, const std::string& value) {
+  YAML::Node n;
+  n.reset(root);
+  const std::vector<KeyStep> steps = key_steps(path);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const KeyStep& s = steps[i];
+    if (n.IsDefined() && !n.IsMap() && !n.IsNull())
+      throw InputError(fmt::format("'{}' is not a mapping", i ? steps[i - 1].key : s.key));
+    const bool last = i + 1 == steps.size();
+    if (last && !s.index) {
+      n[s.key] = YAML::Load(value);
+      return;
+    }
+    YAML::Node next = n[s.key];
+    if (s.index) {
+      if (!next.IsSequence())
+        throw InputError(fmt::format("'{}' is not a list", s.key));
+      if (*s.index >= next.size())
+        throw InputError(fmt::format("{}[{}] is past the end of a list of {}", s.key, *s.index, next.size()));
+      if (last) {
+        next[*s.index] = YAML::Load(value);
+        return;
+      }
+      YAML::Node entry = next[*s.index];
+      n.reset(entry);
+      continue;
+    }
+    n.reset(next);
+  }
+}
+
 std::vector<SweepAxis> axes_of(YamlMap& top) {
   std::vector<SweepAxis> axes;
   if (!top.has("sweep")) return axes;
@@ -54,33 +111,30 @@ std::vector<SweepAxis> axes_of(YamlMap& top) {
   }
   sweep.finish();
   if (axes.empty()) top.fail("sweep", "the sweep section is empty");
+  // Each key must lead to a place of the file before any work: a list index past its end, a key below a
+  // number, are named here with the key's line.
+  for (const SweepAxis& a : axes) {
+    YAML::Node copy = YAML::Clone(top.node());
+    try {
+      set_path(copy, a.key, a.values.front());
+    } catch (const InputError& e) {
+      sweep.fail(a.key, e.what());
+    }
+  }
   return axes;
 }
 
-// Sets a dotted key path of a YAML document to a scalar, creating missing mappings.
-void set_path(YAML::Node root, const std::string& path, const std::string& value) {
-  YAML::Node n;
-  n.reset(root);
-  std::stringstream ss(path);
-  std::vector<std::string> parts;
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = n[parts[i]];
-    if (next.IsDefined() && !next.IsMap() && !next.IsNull())
-      throw InputError(fmt::format("sweep key '{}': '{}' is not a mapping", path, parts[i]));
-    n.reset(next);
-  }
-  n[parts.back()] = YAML::Load(value);
-}
+// What the primary solver is made from: a solver with equal options, given a scene of the same geometry,
+// reuses its geometry-only work (form factors, sunlit fractions) and gives what a new one would.
+struct SolverInputs {
+  SolverKind kind;
+  RadiosityOptions radiosity;
+  RadiositySetup setup;
+  PhotonOptions photon;
 
-// What the scene depends on: its section and the seed (porous trials), and for crowns labelled by the
-// paper's scheme the sun too.
-std::string scene_key_of(const YAML::Node& root, const Experiment& x) {
-  std::string key = YAML::Dump(root["scene"]) + "\n" + std::to_string(x.seed);
-  const CrownSet* crowns = x.world.crowns();
-  if (crowns && crowns->scheme == CrownScheme::paper) key += "\n" + YAML::Dump(root["sun"]);
-  return key;
-}
+  explicit SolverInputs(const Experiment& x) : kind(x.solver), radiosity(x.radiosity), setup(x.setup), photon(x.photon) {}
+  bool operator==(const SolverInputs&) const = default;
+};
 
 // The number of combinations, and combination i's value indices (the last axis varies fastest).
 std::size_t combinations(const std::vector<SweepAxis>& axes) {
@@ -110,7 +164,7 @@ std::string csv_prefix(const std::vector<SweepAxis>& axes, const std::vector<std
 struct SweepPart {
   std::string brf_rows, energy_header, energy_rows;
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-  std::size_t scenes_built = 0;
+  std::size_t scenes_built = 0, solvers_made = 0;
 
   std::string to_json() const {
     nlohmann::ordered_json j;
@@ -119,6 +173,7 @@ struct SweepPart {
     j["energy"] = energy_rows;
     j["runs"] = runs;
     j["scenes_built"] = scenes_built;
+    j["solvers_made"] = solvers_made;
     return j.dump();
   }
   static SweepPart from_json(const std::string& text) {
@@ -129,66 +184,56 @@ struct SweepPart {
     p.energy_rows = j["energy"].get<std::string>();
     p.runs = j["runs"];
     p.scenes_built = j["scenes_built"].get<std::size_t>();
+    p.solvers_made = j["solvers_made"].get<std::size_t>();
     return p;
   }
 };
 
 // Runs combinations [begin, end) of the sweep in `top` (the file's tree, whose text is `text`), on this
 // rank alone. Consecutive combinations reuse what they share (see sweep.hpp).
-SweepPart run_combinations(const YamlMap& top, const std::string& text, const std::filesystem::path& file,
-                           const std::vector<SweepAxis>& axes, std::size_t begin, std::size_t end) {
+SweepPart run_combinations(const ExperimentSpec& base, const std::vector<SweepAxis>& axes, std::size_t begin,
+                           std::size_t end) {
   const LocalRanks local;  // a combination's solver and sensor do not split again
   SweepPart part;
-  // The scene and the primary solver (with its geometry-only work), kept while what they depend on is
-  // unchanged: the scene section and the seed for the scene, and the solver sections for the solver.
-  std::optional<RadiativeScene> geometry;
+  // The world and the primary solver (with its geometry-only work), kept while what they are built from
+  // is unchanged: the values building the scene read (BuildCache), and the solver's options.
+  BuildCache worlds;
   std::unique_ptr<Solver> solver;
-  std::string scene_key, solver_key;
+  std::optional<SolverInputs> solver_inputs;
   for (std::size_t i = begin; i < end; ++i) {
     const std::vector<std::size_t> at = combination(axes, i);
-    YAML::Node root = YAML::Clone(top.node());
-    root.remove("sweep");
-    for (std::size_t a = 0; a < axes.size(); ++a) set_path(root, axes[a].key, axes[a].values[at[a]]);
-    Experiment x = parse_experiment(root, text, file.string());
+    ExperimentSpec spec = base;
+    spec.root = YAML::Clone(base.root);
+    spec.root.remove("sweep");
+    for (std::size_t a = 0; a < axes.size(); ++a) set_path(spec.root, axes[a].key, axes[a].values[at[a]]);
+    Experiment x = build(spec, &worlds);
     x.radiosity.keep_form_factors = true;  // the next combination may solve the same geometry
-    x.path = file;
-    x.name = file.stem().string();
-    const std::string key = scene_key_of(root, x);
-    if (!geometry || key != scene_key) {
-      geometry = x.world;
-      scene_key = key;
-      ++part.scenes_built;
-    }
-    const std::string skey = YAML::Dump(root["solver"]) + YAML::Dump(root["radiosity"]) + YAML::Dump(root["photon"]);
-    if (!solver || skey != solver_key) {
+    if (!solver || !(SolverInputs(x) == *solver_inputs)) {
       solver = std::move(make_solvers(x).front());
-      solver_key = skey;
+      solver_inputs.emplace(x);
+      ++part.solvers_made;
     }
     check_run_memory(x);  // each combination's estimate, before its work
-    const SolverRun r = solve_and_sense(*solver, x, geometry->with_sources(x.world.optics(), x.world.light()));
+    const SolverRun r = solve_and_sense(*solver, x, x.world);
     const std::string prefix = csv_prefix(axes, at);
     part.brf_rows += brf_csv_rows(x.bands, r.brf, prefix);
     const EnergyBudget& e = r.solution.energy;
     if (part.energy_header.empty()) {
-      for (const SweepAxis& a : axes) part.energy_header += a.key + ",";
-      part.energy_header += "band,wavelength_nm,albedo";
-      for (const auto& c : e.components) part.energy_header += ",absorbed_" + c;
-      part.energy_header += "\n";
+      std::string keys;
+      for (const SweepAxis& a : axes) keys += a.key + ",";
+      part.energy_header = energy_csv_header(e, keys);
     }
-    for (std::size_t b = 0; b < x.bands.size(); ++b) {
-      part.energy_rows += prefix + fmt::format("{},{:g},{:.7f}", x.bands[b].name, x.bands[b].centre_nm, e.albedo(b));
-      for (std::size_t c = 0; c < e.components.size(); ++c) part.energy_rows += fmt::format(",{:.7f}", e.absorbed_fraction(c, b));
-      part.energy_rows += "\n";
-    }
+    part.energy_rows += energy_csv_rows(x.bands, e, prefix);
     nlohmann::ordered_json run;
     for (std::size_t a = 0; a < axes.size(); ++a) run[axes[a].key] = axes[a].values[at[a]];
     if (r.solution.radiosity) {
       run["iterations"] = r.solution.radiosity->iterations;
       run["converged"] = r.solution.radiosity->converged;
     }
-    run["scene"] = part.scenes_built;
+    run["scene"] = worlds.scenes_built();
     part.runs.push_back(run);
   }
+  part.scenes_built = worlds.scenes_built();
   return part;
 }
 
@@ -201,8 +246,9 @@ std::vector<SweepAxis> read_sweep(const std::filesystem::path& file) {
 
 SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
   const auto t0 = Clock::now();
-  const std::string text = read_text(file);
-  YamlMap top = YamlMap::load_string(text, file.string());
+  const ExperimentSpec spec = ExperimentSpec::load(file);
+  const std::string& text = spec.text;
+  YamlMap top = YamlMap::from_node(spec.root, spec.file);
   const std::vector<SweepAxis> axes = axes_of(top);
   namespace fs = std::filesystem;
   // Every rank checks the folder before any work, so that the error is the same on all; rank 0 alone
@@ -216,10 +262,11 @@ SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
   SweepResult res;
   res.runs = combinations(axes);
   const Blocks blocks(res.runs, 1, group.size());
-  const SweepPart mine = run_combinations(top, text, file, axes, blocks.begin(group.rank()), blocks.end(group.rank()));
-  std::uint64_t scenes = mine.scenes_built;
-  group.sum_exact(std::span<std::uint64_t>(&scenes, 1));
-  res.scenes_built = std::size_t(scenes);
+  const SweepPart mine = run_combinations(spec, axes, blocks.begin(group.rank()), blocks.end(group.rank()));
+  std::uint64_t counts[2] = {mine.scenes_built, mine.solvers_made};
+  group.sum_exact(std::span<std::uint64_t>(counts, 2));
+  res.scenes_built = std::size_t(counts[0]);
+  res.solvers_made = std::size_t(counts[1]);
   const std::vector<std::string> parts = group.gather(mine.to_json());
   if (!group.root()) {
     res.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -258,7 +305,11 @@ SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
   j["experiment"] = {{"file", file.string()}, {"text", text}};
   nlohmann::ordered_json ax = nlohmann::json::array();
   for (const SweepAxis& a : axes) ax.push_back({{"key", a.key}, {"values", a.values}});
-  j["sweep"] = {{"axes", ax}, {"runs", res.runs}, {"scenes_built", res.scenes_built}, {"seconds", res.seconds_total}};
+  j["sweep"] = {{"axes", ax},
+                {"runs", res.runs},
+                {"scenes_built", res.scenes_built},
+                {"solvers_made", res.solvers_made},
+                {"seconds", res.seconds_total}};
   j["runs"] = runs;
   write("run.json", j.dump(2) + "\n");
   return res;

@@ -4,8 +4,10 @@
 //   sweep:
 //     sun.zenith: [30, 45, 60]
 //     scene.random_leaves.lai: {from: 0.5, to: 3.0, step: 0.5}
-// Every combination runs (the first key varies slowest). What does not change is reused: the scene and its
-// form factors when only the sun, sky, sensor or optics change; the sunlit fractions when only optics change.
+// A key may name an entry of a list by its index: `scene.plants[0].lai`. Every combination runs (the first
+// key varies slowest), and its rows equal a separate run of the file with those values. What does not
+// change is reused: the scene when building it would read the same values (experiment.hpp, BuildCache),
+// its form factors while the solver's options are the same too, the sunlit fractions while the sun is.
 // One brf.csv gathers all runs, with a leading column per swept key; energy.csv likewise.
 // Over several ranks (core/distributed.hpp) each rank runs a block of consecutive combinations on its own
 // (what they share is reused within the block), and rank 0 gathers their rows in combination order and
@@ -28,7 +30,8 @@ struct SweepAxis {
 std::vector<SweepAxis> read_sweep(const std::filesystem::path& file);
 
 struct SweepResult {
-  std::size_t runs = 0, scenes_built = 0;  // scenes built: summed over the ranks
+  // Scenes built and primary solvers made (each builds its own form factors): summed over the ranks.
+  std::size_t runs = 0, scenes_built = 0, solvers_made = 0;
   double seconds_total = 0;
   std::vector<std::filesystem::path> files;
 };

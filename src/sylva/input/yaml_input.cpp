@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -25,6 +26,7 @@ struct Record {
 
 struct Document {
   std::vector<Record> records;
+  std::vector<ReadLog*> logs;  // the open ReadScopes' logs
   std::multimap<int, std::size_t> by_position;  // a node's source position -> its records
 
   // The record of a mapping node, made when the node is first opened; a node opened twice (read_lad
@@ -111,8 +113,9 @@ bool within(const Document& d, std::size_t i, std::size_t top) {
 
 }  // namespace
 
-YamlMap::YamlMap(std::shared_ptr<Document> doc, std::size_t parent, YAML::Node node, std::string file, std::string path)
-    : m_doc(std::move(doc)), m_node(std::move(node)), m_file(std::move(file)), m_path(std::move(path)) {
+YamlMap::YamlMap(std::shared_ptr<Document> doc, std::size_t parent, YAML::Node node, std::string file, std::string path,
+                 std::vector<input_detail::PathStep> steps)
+    : m_doc(std::move(doc)), m_node(std::move(node)), m_file(std::move(file)), m_path(std::move(path)), m_steps(std::move(steps)) {
   if (!m_node.IsMap())
     throw InputError(location(m_file, m_node.Mark()), fmt::format("{} must be a mapping of keys to values, found {}",
                                                                   m_path.empty() ? "the file" : m_path, show(m_node)));
@@ -120,7 +123,7 @@ YamlMap::YamlMap(std::shared_ptr<Document> doc, std::size_t parent, YAML::Node n
 }
 
 YamlMap YamlMap::from_node(YAML::Node node, const std::string& file, const std::string& path) {
-  return YamlMap(std::make_shared<Document>(), Document::no_parent, std::move(node), file, path);
+  return YamlMap(std::make_shared<Document>(), Document::no_parent, std::move(node), file, path, {});
 }
 
 YamlMap YamlMap::load_string(const std::string& text, const std::string& name) {
@@ -137,20 +140,31 @@ YamlMap YamlMap::load_file(const std::filesystem::path& file) {
   return load_string(read_text_file(file, 16.0), file.string());  // the YAML tree takes many times the text
 }
 
+void YamlMap::log_read(const std::string& key, const YAML::Node& value) const {
+  if (m_doc->logs.empty()) return;
+  std::vector<input_detail::PathStep> path = m_steps;
+  if (!key.empty()) path.push_back({key, 0, false});
+  for (ReadLog* log : m_doc->logs) log->m_entries.push_back({path, value});
+}
+
 bool YamlMap::has(const std::string& key) const {
   input_detail::add_once(m_doc->records[m_record].looked_up, key);
-  return bool(m_node[key]);
+  const YAML::Node n = m_node[key];
+  log_read(key, n);
+  return bool(n);
 }
 
 void YamlMap::mark_read(const std::string& key) {
   Record& r = m_doc->records[m_record];
   input_detail::add_once(r.looked_up, key);
   input_detail::add_once(r.read, key);
+  log_read(key, std::as_const(m_node)[key]);
 }
 
 YAML::Node YamlMap::value(const std::string& key) {
   YAML::Node n = m_node[key];
   input_detail::add_once(m_doc->records[m_record].looked_up, key);
+  log_read(key, n);
   if (!n) throw InputError(where(), fmt::format("{} is missing", key_path(key)));
   mark_read(key);
   return n;
@@ -219,7 +233,9 @@ std::vector<double> YamlMap::get_numbers(const std::string& key, std::size_t cou
 YamlMap YamlMap::map(const std::string& key) {
   const YAML::Node n = value(key);
   if (!n.IsMap()) fail(key, fmt::format("expected a mapping, found {}", show(n)));
-  return YamlMap(m_doc, m_record, n, m_file, key_path(key));
+  std::vector<input_detail::PathStep> steps = m_steps;
+  steps.push_back({key, 0, false});
+  return YamlMap(m_doc, m_record, n, m_file, key_path(key), std::move(steps));
 }
 
 std::vector<YamlMap> YamlMap::maps(const std::string& key) {
@@ -229,12 +245,16 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap())
       throw InputError(location(m_file, n[i].Mark()), fmt::format("{}[{}]: expected a mapping, found {}", key_path(key), i, show(n[i])));
-    out.push_back(YamlMap(m_doc, m_record, n[i], m_file, fmt::format("{}[{}]", key_path(key), i)));
+    std::vector<input_detail::PathStep> steps = m_steps;
+    steps.push_back({key, 0, false});
+    steps.push_back({"", i, true});
+    out.push_back(YamlMap(m_doc, m_record, n[i], m_file, fmt::format("{}[{}]", key_path(key), i), std::move(steps)));
   }
   return out;
 }
 
 std::vector<std::string> YamlMap::keys() const {
+  log_read("", m_node);
   std::vector<std::string> out;
   for (const auto& kv : m_node) out.push_back(kv.first.Scalar());
   return out;
@@ -267,6 +287,67 @@ void YamlMap::finish_all(const std::vector<YamlMap>& maps) {
     message.append("\n").append(unread[i].first.to_string()).append(": ").append(unread[i].second);
   throw InputError(unread[0].first, message);
 }
+
+namespace {
+
+// Two YAML trees with the same structure and the same scalar texts.
+bool same_tree(const YAML::Node& a, const YAML::Node& b) {
+  if (!a.IsDefined() || !b.IsDefined()) return a.IsDefined() == b.IsDefined();
+  if (a.Type() != b.Type()) return false;
+  switch (a.Type()) {
+    case YAML::NodeType::Scalar: return a.Scalar() == b.Scalar();
+    case YAML::NodeType::Sequence:
+      if (a.size() != b.size()) return false;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (!same_tree(a[i], b[i])) return false;
+      return true;
+    case YAML::NodeType::Map:
+      if (a.size() != b.size()) return false;
+      for (const auto& kv : a) {
+        const YAML::Node other = b[kv.first.Scalar()];
+        if (!other.IsDefined() || !same_tree(kv.second, other)) return false;
+      }
+      return true;
+    default: return true;  // null (and undefined, handled above)
+  }
+}
+
+// The node at `path` below `root`, or an undefined node where a step is missing.
+YAML::Node at_path(const YAML::Node& root, const std::vector<input_detail::PathStep>& path) {
+  YAML::Node n;
+  n.reset(root);
+  for (const input_detail::PathStep& s : path) {
+    const YAML::Node& here = n;  // const: looking a key up adds nothing
+    const bool fits = s.is_index ? (here.IsSequence() && s.index < here.size()) : here.IsMap();
+    if (!fits) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node next = s.is_index ? here[s.index] : here[s.key];  // a missing key: not valid, not defined
+    if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    n.reset(next);
+  }
+  return n;
+}
+
+}  // namespace
+
+bool ReadLog::same_in(const YAML::Node& root) const {
+  for (const Entry& e : m_entries)
+    if (!same_tree(e.value, at_path(root, e.path))) return false;
+  return true;
+}
+
+std::vector<std::string> ReadLog::paths() const {
+  std::vector<std::string> out;
+  for (const Entry& e : m_entries) {
+    std::string p;
+    for (const input_detail::PathStep& s : e.path) p += s.is_index ? fmt::format("[{}]", s.index) : (p.empty() ? "" : ".") + s.key;
+    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+  }
+  return out;
+}
+
+ReadScope::ReadScope(const YamlMap& map, ReadLog& log) : m_doc(map.m_doc), m_log(&log) { m_doc->logs.push_back(m_log); }
+
+ReadScope::~ReadScope() { std::erase(m_doc->logs, m_log); }
 
 std::filesystem::path YamlMap::resolve_path(const std::string& value) const {
   std::filesystem::path p(value);

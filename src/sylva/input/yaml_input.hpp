@@ -24,7 +24,37 @@ namespace sylva {
 
 namespace input_detail {
 struct Document;
-}
+
+// One step of a key path from a document's root: a mapping's key, or a list's index.
+struct PathStep {
+  std::string key;
+  std::size_t index = 0;
+  bool is_index = false;
+};
+}  // namespace input_detail
+
+// What code read from a document while a ReadScope was open: every value it looked up (has, get, map,
+// maps, mark_read, keys), at its key path from the root, present or absent. Code that reads its input only
+// through YamlMap, and decides only from what it read, does the same work on any document that holds the
+// same values at all those places (same_in): a sweep reuses a built scene on that ground (pbrt's looked-up
+// flag turned into a dependency record).
+class ReadLog {
+ public:
+  // Whether `root` holds, at every path this log read, the same value (the same absence for a key that
+  // was absent); values compare as YAML trees, scalars by their text.
+  bool same_in(const YAML::Node& root) const;
+  std::size_t size() const { return m_entries.size(); }
+  // The key paths read, "scene.plants[0].lai" (for messages and tests).
+  std::vector<std::string> paths() const;
+
+ private:
+  friend class YamlMap;
+  struct Entry {
+    std::vector<input_detail::PathStep> path;
+    YAML::Node value;  // undefined: the key was absent
+  };
+  std::vector<Entry> m_entries;
+};
 
 // A YAML mapping whose keys are recorded as they are looked up and read.
 class YamlMap {
@@ -75,15 +105,33 @@ class YamlMap {
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
  private:
+  friend class ReadScope;
   YamlMap(std::shared_ptr<input_detail::Document> doc, std::size_t parent, YAML::Node node, std::string file,
-          std::string path);
+          std::string path, std::vector<input_detail::PathStep> steps);
   YAML::Node value(const std::string& key);
+  // Adds what was read at `key` ("" for this mapping itself) to every open ReadLog of the document.
+  void log_read(const std::string& key, const YAML::Node& value) const;
   void collect_unread(std::vector<std::pair<SourceLocation, std::string>>& out) const;
 
   std::shared_ptr<input_detail::Document> m_doc;
   std::size_t m_record = 0;  // this mapping's entry in the document's records
   YAML::Node m_node;
   std::string m_file, m_path;
+  std::vector<input_detail::PathStep> m_steps;  // from the document's root
+};
+
+// While it lives, every read through a YamlMap of `map`'s document is added to `log` (scopes nest: an
+// enclosing one records the reads too).
+class ReadScope {
+ public:
+  ReadScope(const YamlMap& map, ReadLog& log);
+  ~ReadScope();
+  ReadScope(const ReadScope&) = delete;
+  ReadScope& operator=(const ReadScope&) = delete;
+
+ private:
+  std::shared_ptr<input_detail::Document> m_doc;
+  ReadLog* m_log;
 };
 
 }  // namespace sylva

@@ -446,13 +446,27 @@ std::uint64_t PhotonOptions::batches() const {
   return std::max<std::uint64_t>(2, (photons + g - 1) / g);
 }
 
-void PhotonOptions::validate() const {
-  if (photons_per_batch < 16 || photons_per_batch > (1 << 24))
-    throw InputError(fmt::format("photons per batch {} is outside [16, 2^24]", photons_per_batch));
-  if (photons < 1 || photons > (std::uint64_t(1) << 34))
-    throw InputError(fmt::format("photon count {} is outside [1, 2^34]", photons));
-  if (max_scatterings < 1) throw InputError(fmt::format("max scatterings {} is not positive", max_scatterings));
+std::span<const Option<PhotonOptions>> photon_options() {
+  using O = PhotonOptions;
+  static const Option<O> rows[] = {
+      {{"photons", OptionKind::integer, 1, 0x1.0p34, "photons",
+        "photons traced; one path carries every band; rounded up to whole batches, at least two"},
+       SYLVA_OPTION_FIELD(O, photons)},
+      {{"photons_per_batch", OptionKind::integer, 16, 1 << 24, "photons",
+        "each batch is an independent estimate with its own random stream, and the standard errors are the spread of "
+        "the batches"},
+       SYLVA_OPTION_FIELD(O, photons_per_batch)},
+      {{"stream", OptionKind::integer, 0, 1e15, "",
+        "another value gives an independent replicate with the same `seed` (the rest of the run unchanged)"},
+       SYLVA_OPTION_FIELD(O, stream)},
+      {{"max_scatterings", OptionKind::integer, 1, 1e9, "collisions",
+        "collisions after which a path is cut; what it still carried is reported as `unconverged`"},
+       SYLVA_OPTION_FIELD(O, max_scatterings)},
+  };
+  return rows;
 }
+
+void PhotonOptions::validate() const { check_options(*this, photon_options(), "photon"); }
 
 PhotonTracer::PhotonTracer(PhotonOptions options) : m_options(options) { m_options.validate(); }
 

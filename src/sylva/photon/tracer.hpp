@@ -40,6 +40,7 @@
 #include <cstdint>
 #include <span>
 
+#include <sylva/core/options.hpp>
 #include <sylva/radiative/solver.hpp>
 
 namespace sylva {
@@ -53,9 +54,13 @@ struct PhotonOptions {
 
   std::uint64_t batches() const;  // photons / photons_per_batch, rounded up, at least 2
   std::uint64_t traced() const { return batches() * std::uint64_t(photons_per_batch); }  // photons traced
-  // Throws InputError naming the value when one is out of range.
+  bool operator==(const PhotonOptions&) const = default;
+  // Throws InputError naming the value when one is out of range (photon_options()).
   void validate() const;
 };
+
+// The user-settable options and their ranges: the `photon:` section of an experiment (core/options.hpp).
+std::span<const Option<PhotonOptions>> photon_options();
 
 // Traces the photons and evaluates the local estimates toward `views` (may be empty: energy only); the
 // solution's brf_estimates hold them, with standard errors; its energy budget has standard errors too

@@ -9,13 +9,29 @@
 
 namespace sylva {
 
+std::span<const Option<Illumination>> sun_options() {
+  using O = Illumination;
+  static const Option<O> rows[] = {
+      {{"zenith", OptionKind::real, 0, 89, "degrees", "the sun's zenith angle (above the horizon)"},
+       SYLVA_OPTION_FIELD(O, sun_zenith_deg)},
+      {{"azimuth", OptionKind::real, 0, 360, "degrees", "the sun's azimuth, clockwise from north", {}, {}, true},
+       SYLVA_OPTION_FIELD(O, sun_azimuth_deg)},
+  };
+  return rows;
+}
+
+std::span<const Option<Illumination>> sky_options() {
+  using O = Illumination;
+  static const Option<O> rows[] = {
+      {{"diffuse_fraction", OptionKind::real, 0, 1, "", "E_sky / E_h; with a sky the BRF columns are HDRF"},
+       SYLVA_OPTION_FIELD(O, diffuse_fraction)},
+  };
+  return rows;
+}
+
 void Illumination::validate(const BandSet& bands) const {
-  if (!(sun_zenith_deg >= 0 && sun_zenith_deg <= 89))
-    throw InputError(fmt::format("sun zenith {} degrees is outside [0, 89] (the sun must be above the horizon)", sun_zenith_deg));
-  if (!(sun_azimuth_deg >= 0 && sun_azimuth_deg < 360))
-    throw InputError(fmt::format("sun azimuth {} degrees is outside [0, 360)", sun_azimuth_deg));
-  if (!(diffuse_fraction >= 0 && diffuse_fraction <= 1))
-    throw InputError(fmt::format("diffuse fraction {} is outside [0, 1]", diffuse_fraction));
+  check_options(*this, sun_options(), "sun");
+  check_options(*this, sky_options(), "sky");
   if (!horizontal_irradiance.values().empty()) {
     if (horizontal_irradiance.size() != bands.size())
       throw InputError(fmt::format("{} irradiance values for {} bands", horizontal_irradiance.size(), bands.size()));

@@ -4,6 +4,9 @@
 // toward east (+x). The sun direction points from the scene toward the sun.
 // Irradiances in W/m^2, per band.
 
+#include <span>
+
+#include <sylva/core/options.hpp>
 #include <sylva/core/spectral.hpp>
 #include <sylva/core/vec.hpp>
 
@@ -26,5 +29,10 @@ struct Illumination {
   double sun_normal_irradiance(std::size_t band) const;
   double sky_irradiance(std::size_t band) const;  // E_sky, on a horizontal plane
 };
+
+// The user-settable sun and sky of an experiment (`sun:`, `sky:`; core/options.hpp). The irradiance,
+// one value per band, is read beside them.
+std::span<const Option<Illumination>> sun_options();
+std::span<const Option<Illumination>> sky_options();
 
 }  // namespace sylva

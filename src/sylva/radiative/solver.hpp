@@ -21,6 +21,10 @@ class Solver {
   // Throws InputError for invalid options or a scene it cannot solve, LimitError past a memory limit,
   // Cancelled when interrupted.
   virtual RadiativeSolution solve(const RadiativeScene& scene, std::span<const ViewDirection> views = {}) = 0;
+  // The independent solutions whose mean the last solve() returned (replicated radiosity), which the BRF
+  // sensor follows along its rays for the solution's noise (sensors/brf.hpp); empty for a solver whose
+  // solution is one estimate.
+  virtual std::span<const RadiativeSolution> replicates() const { return {}; }
 };
 
 }  // namespace sylva

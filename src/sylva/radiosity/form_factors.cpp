@@ -403,8 +403,8 @@ void invert_received(const PatchPartition& part, std::vector<std::vector<std::ui
 FormFactors FormFactors::build(const RadiativeScene& world, const FormFactorOptions& options,
                                std::span<const std::uint8_t> emits, Progress* progress, const PatchPartition* partition) {
   const Scene& scene = world.geometry();
-  if (options.rays_per_side < 1 || options.rays_per_side > 65535)
-    throw InputError(fmt::format("rays per side {} is outside [1, 65535]", options.rays_per_side));
+  if (options.rays_per_side < 1 || options.rays_per_side > max_rays_per_side)
+    throw InputError(fmt::format("rays per side {} is outside [1, {}]", options.rays_per_side, max_rays_per_side));
   const std::size_t sides = 2 * scene.patch_count();
   SYLVA_CHECK(emits.size() == sides, "{} emission flags for {} sides", emits.size(), sides);
   SYLVA_CHECK(!partition || partition->patch_count() == scene.patch_count(), "a partition of {} patches for {}",

@@ -45,9 +45,15 @@ std::vector<PatchId> spatial_patch_order(const Scene& scene);
 
 inline std::uint32_t side_index(PatchId patch, Side side) { return 2 * patch + (side == Side::back ? 1 : 0); }
 
+// The most rays a side casts: 255^2, so that a request rounded up to a full stratification grid
+// (core/sampling.hpp) still counts in 16 bits.
+inline constexpr int max_rays_per_side = 255 * 255;
+
 struct FormFactorOptions {
-  int rays_per_side = 64;     // K, in [1, 65535]; rounded up to a full stratification grid
+  int rays_per_side = 64;     // K, in [1, max_rays_per_side]; rounded up to a full stratification grid
   std::uint64_t seed = 1;
+
+  bool operator==(const FormFactorOptions&) const = default;
 };
 
 class FormFactors {

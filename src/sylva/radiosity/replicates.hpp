@@ -22,7 +22,7 @@ class ReplicatedRadiositySolver final : public Solver {
   RadiativeSolution solve(const RadiativeScene& scene, std::span<const ViewDirection> views = {}) override;
   // The replicates' solutions of the last solve (empty before it), without their irradiances (held by the
   // mean): what the sensor reads of them, their exitances.
-  std::span<const RadiativeSolution> replicates() const { return m_last; }
+  std::span<const RadiativeSolution> replicates() const override { return m_last; }
 
  private:
   std::vector<std::unique_ptr<RadiositySolver>> m_solvers;

@@ -393,10 +393,28 @@ class HitListIteration {
 
 }  // namespace
 
-void RadiosityOptions::validate() const {
-  if (!(tolerance > 0 && tolerance < 1)) throw InputError(fmt::format("radiosity tolerance {} is outside (0, 1)", tolerance));
-  if (max_iterations < 1) throw InputError(fmt::format("max iterations {} is not positive", max_iterations));
+std::span<const Option<RadiosityOptions>> radiosity_options() {
+  using O = RadiosityOptions;
+  static const Option<O> rows[] = {
+      {{"rays_per_side", OptionKind::integer, 1, max_rays_per_side, "rays",
+        "form-factor rays from each patch side (rounded up to a full stratification grid)"},
+       SYLVA_OPTION_FIELD(O, form_factors.rays_per_side)},
+      {{"sun_samples", OptionKind::integer, 1, 1 << 20, "rays",
+        "shadow rays per patch (element) for its sunlit fraction, stratified, shared by the replicates"},
+       SYLVA_OPTION_FIELD(O, sun_samples)},
+      {{"tolerance", OptionKind::real, 1e-14, 0.1, "", "relative change of the total exitance that ends the iteration, band by band"},
+       SYLVA_OPTION_FIELD(O, tolerance)},
+      {{"max_iterations", OptionKind::integer, 1, 1e7, "orders", "orders of scattering at most"},
+       SYLVA_OPTION_FIELD(O, max_iterations)},
+      {{"accelerate", OptionKind::boolean, 0, 1, "",
+        "Chebyshev steps once the plain orders have shown the series' spectral radius (docs/physics.md, \"Chebyshev "
+        "steps\"): the same solution in about half the orders; `false` sums the plain series order by order"},
+       SYLVA_OPTION_FIELD(O, accelerate)},
+  };
+  return rows;
 }
+
+void RadiosityOptions::validate() const { check_options(*this, radiosity_options(), "radiosity"); }
 
 RadiositySolver::RadiositySolver(RadiosityOptions options)
     : m_options(options), m_cache(std::make_unique<radiosity_detail::GeometryCache>()) {

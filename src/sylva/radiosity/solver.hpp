@@ -18,6 +18,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
+
+#include <sylva/core/options.hpp>
 
 #include <sylva/radiative/solver.hpp>
 #include <sylva/radiosity/form_factors.hpp>
@@ -43,9 +46,13 @@ struct RadiosityOptions {
   // replicates do not hold theirs side by side).
   bool keep_form_factors = true;
 
-  // Throws InputError naming the value when one is out of range.
+  bool operator==(const RadiosityOptions&) const = default;
+  // Throws InputError naming the value when one is out of range (radiosity_options()).
   void validate() const;
 };
+
+// The user-settable options and their ranges: the `radiosity:` section of an experiment (core/options.hpp).
+std::span<const Option<RadiosityOptions>> radiosity_options();
 
 // Hit-list radiosity: the form factors as per-receiver lists of the rays that reached each side.
 class RadiositySolver final : public Solver {

@@ -138,14 +138,31 @@ BrfView reduce_view(const ViewDirection& view, std::span<const Accum> batches, s
 
 }  // namespace
 
+std::span<const Option<BrfSensorOptions>> sensor_options() {
+  using O = BrfSensorOptions;
+  static constexpr std::string_view projections[] = {"orthographic", "perspective"};
+  static const Option<O> rows[] = {
+      {{"type", OptionKind::choice, 0, 0, "", "the projection: parallel rays over the whole tile, or a camera's cone", projections},
+       SYLVA_OPTION_FIELD(O, projection)},
+      {{"fov", OptionKind::real, 1e-3, 89, "degrees", "perspective: full cone angle"}, SYLVA_OPTION_FIELD(O, fov_deg)},
+      {{"distance", OptionKind::real, 1e-3, 1e7, "m", "perspective: from the tile centre on the ground"},
+       SYLVA_OPTION_FIELD(O, distance_m)},
+      {{"rays", OptionKind::integer, 1, 1 << 26, "rays", "rays per view direction, stratified; at least `batches`"},
+       SYLVA_OPTION_FIELD(O, rays_per_view)},
+      {{"batches", OptionKind::integer, 2, 1024, "", "independent replicates of the rays that give the standard error"},
+       SYLVA_OPTION_FIELD(O, batches)},
+      {{"final_gather", OptionKind::integer, 0, 4096, "rays",
+        "rays per side of each seen point that gather its multiple scattering from the radiosity solution's exitances "
+        "and the sky (docs/physics.md); 0 takes the seen patch side's mean instead (faster, about 1% high in the NIR)"},
+       SYLVA_OPTION_FIELD(O, gather_rays)},
+  };
+  return rows;
+}
+
 void BrfSensorOptions::validate() const {
-  if (rays_per_view < 1) throw InputError(fmt::format("rays per view {} is not positive", rays_per_view));
-  if (batches < 2 || batches > rays_per_view)
-    throw InputError(fmt::format("sensor batches {} is outside [2, rays per view = {}]", batches, rays_per_view));
-  if (projection == Projection::perspective && !(fov_deg > 0 && fov_deg < 90))
-    throw InputError(fmt::format("field of view {} degrees is outside (0, 90)", fov_deg));
-  if (projection == Projection::perspective && !(distance_m > 0))
-    throw InputError(fmt::format("sensor distance {} m is not positive", distance_m));
+  check_options(*this, sensor_options(), "sensor");
+  if (batches > rays_per_view)
+    throw InputError(fmt::format("sensor.batches = {} is more than sensor.rays = {}", batches, rays_per_view));
 }
 
 std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSolution& sol,

@@ -20,6 +20,7 @@
 #include <span>
 #include <vector>
 
+#include <sylva/core/options.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/radiative/brf_view.hpp>
 #include <sylva/sensors/radiance.hpp>
@@ -43,9 +44,14 @@ struct BrfSensorOptions {
   double distance_m = 100;    // perspective: from the aim point (tile centre on the ground)
   std::uint64_t seed = 1;
 
-  // Throws InputError naming the value when one is out of range.
+  bool operator==(const BrfSensorOptions&) const = default;
+  // Throws InputError naming the value when one is out of range (sensor_options()), or when there are
+  // fewer rays than batches.
   void validate() const;
 };
+
+// The user-settable options and their ranges: the `sensor:` section of an experiment (core/options.hpp).
+std::span<const Option<BrfSensorOptions>> sensor_options();
 
 // The BRF toward each view, from the radiance field of `solution` (any solver's). Shows progress (of
 // this rank's rays). Collective over the active ranks.

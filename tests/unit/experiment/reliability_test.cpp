@@ -67,7 +67,7 @@ TEST_F(Reliability, NegativeSizesNameTheKeyAndValue) {
   EXPECT_EQ(error_of(replace_once(base, "count: 40", "count: -40")), "x.yaml:9:26: scene.random_leaves.count: -40 is outside [0, 10^8]");
   EXPECT_EQ(error_of(replace_once(base, "layer: [0.3, 1.0]", "layer: [1.0, 0.3]")),
             "x.yaml:9:49: scene.random_leaves.layer: [1, 0.3] m is empty");
-  EXPECT_EQ(error_of(replace_once(base, "rays: 256", "rays: -256")), "x.yaml:13:55: sensor.rays: -256 is outside [16, 67108864]");
+  EXPECT_EQ(error_of(replace_once(base, "rays: 256", "rays: -256")), "x.yaml:13:55: sensor.rays: -256 is outside [1, 67108864]");
 }
 
 TEST_F(Reliability, NonFiniteNumbersAreRefused) {
@@ -127,7 +127,7 @@ TEST_F(Reliability, ARunAboveTheMemoryCapIsRefusedWithItsEstimate) {
   // once), so the second builds its own alone, from its own targets: (2.85 + 4) / 2 of 6.85 bytes a ray,
   // half of one replicate's peak.
   const Experiment two = parse_experiment(replace_once(base, "rays_per_side: 16", "rays_per_side: 65025, element_size: off"), "x.yaml");
-  EXPECT_EQ(two.replicates, 2);
+  EXPECT_EQ(two.setup.replicates, 2);
   const RunEstimate est2 = estimate_run(two);
   EXPECT_EQ(est2.form_factor_rays, 2u * (2 * 40 + 16) * 181 * 180);
   EXPECT_NEAR(double(est2.form_factor_bytes), 0.5 * double(est.form_factor_bytes), 0.01 * double(est.form_factor_bytes));

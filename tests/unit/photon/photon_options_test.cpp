@@ -29,12 +29,12 @@ TEST(PhotonOptions, PhotonsAreRoundedUpToWholeBatchesAndAtLeastTwo) {
 }
 
 TEST(PhotonOptions, BadValuesNameThemselves) {
-  EXPECT_EQ(error_of([] { options(1000, 8).validate(); }), "photons per batch 8 is outside [16, 2^24]");
-  EXPECT_EQ(error_of([] { options(0, 1024).validate(); }), "photon count 0 is outside [1, 2^34]");
+  EXPECT_EQ(error_of([] { options(1000, 8).validate(); }), "photon.photons_per_batch = 8 is outside [16, 16777216]");
+  EXPECT_EQ(error_of([] { options(0, 1024).validate(); }), "photon.photons = 0 is outside [1, 17179869184]");
   PhotonOptions o;
   o.max_scatterings = 0;
-  EXPECT_EQ(error_of([&] { o.validate(); }), "max scatterings 0 is not positive");
+  EXPECT_EQ(error_of([&] { o.validate(); }), "photon.max_scatterings = 0 is outside [1, 1000000000]");
   // The solver refuses them when it is made, before any scene is given.
-  EXPECT_EQ(error_of([] { PhotonTracer t(options(1000, 8)); }), "photons per batch 8 is outside [16, 2^24]");
+  EXPECT_EQ(error_of([] { PhotonTracer t(options(1000, 8)); }), "photon.photons_per_batch = 8 is outside [16, 16777216]");
   EXPECT_EQ(error_of([] { PhotonTracer t(options(1000, 1024)); }), "no error");
 }

@@ -59,28 +59,28 @@ TEST(BrfSensor, BadOptionsNameTheirValue) {
     edit(o);
     return error_of([&] { o.validate(); });
   };
-  EXPECT_EQ(bad([](BrfSensorOptions& o) { o.rays_per_view = 0; }), "rays per view 0 is not positive");
-  EXPECT_EQ(bad([](BrfSensorOptions& o) { o.batches = 1; }), "sensor batches 1 is outside [2, rays per view = 16384]");
+  EXPECT_EQ(bad([](BrfSensorOptions& o) { o.rays_per_view = 0; }), "sensor.rays = 0 is outside [1, 67108864]");
+  EXPECT_EQ(bad([](BrfSensorOptions& o) { o.batches = 1; }), "sensor.batches = 1 is outside [2, 1024]");
   EXPECT_EQ(bad([](BrfSensorOptions& o) {
               o.rays_per_view = 8;
               o.batches = 16;
             }),
-            "sensor batches 16 is outside [2, rays per view = 8]");
+            "sensor.batches = 16 is more than sensor.rays = 8");
   EXPECT_EQ(bad([](BrfSensorOptions& o) {
               o.projection = Projection::perspective;
               o.fov_deg = 95;
             }),
-            "field of view 95 degrees is outside (0, 90)");
+            "sensor.fov = 95 is outside [0.001, 89]");
   EXPECT_EQ(bad([](BrfSensorOptions& o) {
               o.projection = Projection::perspective;
               o.distance_m = -1;
             }),
-            "sensor distance -1 m is not positive");
+            "sensor.distance = -1 is outside [0.001, 10000000]");
   EXPECT_EQ(bad([](BrfSensorOptions&) {}), "no error");
   // compute_brf checks them before it casts anything.
   const RadiativeScene world = flat_soil();
   BrfSensorOptions o;
   o.rays_per_view = -5;
   EXPECT_EQ(error_of([&] { compute_brf(world, uniform_solution(world, 0.3, 0.3), std::vector<ViewDirection>{{0, 0}}, o); }),
-            "rays per view -5 is not positive");
+            "sensor.rays = -5 is outside [1, 67108864]");
 }

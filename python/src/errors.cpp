@@ -27,25 +27,38 @@ struct ExceptionTypes {
 };
 ExceptionTypes* types = nullptr;
 
+// A new exception class of the module with the given bases (several: InputError is also a ValueError, so
+// that code catching Python's own kinds catches sylva's too).
+py::object exception_type(py::module_& m, const char* name, const py::tuple& bases, const char* doc) {
+  const std::string full = m.attr("__name__").cast<std::string>() + "." + name;
+  PyObject* type = PyErr_NewExceptionWithDoc(full.c_str(), doc, bases.ptr(), nullptr);
+  if (!type) throw py::error_already_set();
+  py::object out = py::reinterpret_steal<py::object>(type);
+  m.attr(name) = out;
+  return out;
+}
+
 }  // namespace
 
 void bind_errors(py::module_& m) {
-  py::exception<Error> error(m, "Error");
-  error.doc() = "Base of every error sylva raises on purpose; str(e) is the library's message.";
-  py::exception<InputError> input_error(m, "InputError", error.ptr());
-  input_error.doc() =
-      "Bad input: a file, a parameter, a value out of range. The message names the place and the value,\n"
-      "e.g. 'experiment.yaml:14:5: leaf.reflectance[2] = 1.3 is above 1'. Attributes file, line and\n"
-      "column (None when unknown) give the place when the library knows it.";
+  const py::object builtins = py::module_::import("builtins");
+  const py::object error = exception_type(m, "Error", py::make_tuple(builtins.attr("Exception")),
+                                          "Base of every error sylva raises on purpose; str(e) is the library's message.");
+  const py::object input_error = exception_type(
+      m, "InputError", py::make_tuple(error, builtins.attr("ValueError")),
+      "Bad input: a file, a parameter, a value out of range (also a ValueError). The message names the place and\n"
+      "the value, e.g. 'experiment.yaml:14:5: leaf.reflectance[2] = 1.3 is above 1'. Attributes file, line and\n"
+      "column (None when unknown) give the place when the library knows it.");
   input_error.attr("file") = py::none();
   input_error.attr("line") = py::none();
   input_error.attr("column") = py::none();
-  py::exception<IoError> io_error(m, "IoError", error.ptr());
-  io_error.doc() = "A file that cannot be read or written.";
-  py::exception<LimitError> limit_error(m, "LimitError", error.ptr());
-  limit_error.doc() = "A run that would exceed a configured limit (string length, patch count, memory).";
-  py::exception<InternalError> internal_error(m, "InternalError", error.ptr());
-  internal_error.doc() = "A broken invariant: a bug in sylva, not in the input; please report it.";
+  const py::object io_error = exception_type(m, "IoError", py::make_tuple(error, builtins.attr("OSError")),
+                                             "A file that cannot be read or written (also an OSError).");
+  const py::object limit_error =
+      exception_type(m, "LimitError", py::make_tuple(error),
+                     "A run that would exceed a configured limit (string length, patch count, memory).");
+  const py::object internal_error = exception_type(m, "InternalError", py::make_tuple(error),
+                                                   "A broken invariant: a bug in sylva, not in the input; please report it.");
 
   types = new ExceptionTypes{error, input_error, io_error, limit_error, internal_error};
   py::register_exception_translator([](std::exception_ptr p) {

@@ -100,7 +100,7 @@ def run_experiment(experiment: ExperimentSource, out: Optional[Union[str, os.Pat
     "default", "all", ...); by default patches.csv and scene.ply are left out above
     per_patch_output_limit patches (RunResult.skipped says so).
     Returns a RunResult whose arrays hold what the files hold, at full precision. A file with a
-    `sweep:` section runs once as written here; run_sweep runs the sweep.
+    `sweep:` section is refused (InputError at its line): run_sweep runs its combinations.
     """
     x = _experiment(experiment)
     if out is not None:

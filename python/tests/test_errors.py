@@ -9,6 +9,14 @@ def test_error_hierarchy():
     for e in (sylva.InputError, sylva.IoError, sylva.LimitError, sylva.InternalError):
         assert issubclass(e, sylva.Error)
     assert issubclass(sylva.Error, Exception)
+    # Code that catches Python's own kinds catches sylva's too.
+    assert issubclass(sylva.InputError, ValueError)
+    assert issubclass(sylva.IoError, OSError)
+    assert not issubclass(sylva.LimitError, ValueError)
+    with pytest.raises(ValueError, match="bands is missing"):
+        sylva.parse_experiment("seed: 1\n")
+    with pytest.raises(OSError):
+        sylva.load_experiment("/nonexistent/experiment.yaml")
 
 
 def test_unknown_key_in_a_file_names_file_line_and_key(source_dir):

@@ -119,6 +119,15 @@ def test_brf_plot_with_numpy_alone(small_run, tmp_path):
         sylva.write_plot(tmp_path / "bad.png", [{"label": "a", "x": [0, 1], "y": [1]}])
 
 
+def test_a_sweep_file_is_refused_as_a_single_run(small, tmp_path):
+    small["sweep"] = {"sun.zenith": [20, 40]}
+    file = tmp_path / "sweep.yaml"
+    file.write_text(sylva.to_yaml(small))
+    with pytest.raises(sylva.InputError, match="sweep: this file is a sweep; run_sweep"):
+        sylva.run_experiment(file, tmp_path / "single")
+    assert not (tmp_path / "single").exists()
+
+
 def test_sweep_of_a_file(small, tmp_path):
     small["sweep"] = {"sun.zenith": [20, 40]}
     file = tmp_path / "sweep.yaml"

@@ -7,6 +7,7 @@
 #include <sylva/core/progress.hpp>
 #include <sylva/experiment/run.hpp>
 #include <sylva/experiment/sweep.hpp>
+#include <sylva/formats/outputs.hpp>
 #include <sylva/version_info.hpp>
 
 #include "bindings.hpp"
@@ -317,6 +318,27 @@ void bind_experiment(py::module_& m) {
       },
       py::arg("experiment"), py::arg("out"), py::arg("force") = false, py::arg("outputs") = py::none());
   m.attr("per_patch_output_limit") = per_patch_output_limit;
+  m.def(
+      "output_formats",
+      [] {
+        py::list out;
+        for (const OutputFormat& f : sylva::output_formats()) {
+          py::list columns;
+          for (const ColumnFormat& c : f.columns)
+            columns.append(py::dict(py::arg("name") = std::string(c.name), py::arg("unit") = std::string(c.unit),
+                                    py::arg("doc") = std::string(c.doc)));
+          out.append(py::dict(py::arg("name") = std::string(f.name), py::arg("selection") = std::string(f.selection),
+                              py::arg("doc") = std::string(f.doc), py::arg("columns") = columns,
+                              py::arg("per_patch") = f.per_patch, py::arg("photon_twin") = f.photon_twin));
+        }
+        return out;
+      },
+      "The files a run folder can hold, in the order a run writes them: name (a pattern with <band> or <n>\n"
+      "for one file per band or picture), selection (the name `outputs:` selects it by; empty: always\n"
+      "written, or by another command), doc, columns of the tables (name, unit, doc), per_patch, photon_twin.\n"
+      "docs/formats.md shows the same catalogue.");
+  m.def("output_names", [] { return sylva::output_names(); },
+        "The names `outputs:` (and run_experiment's outputs=) accepts besides 'default' and 'all'.");
 
   m.def(
       "run_sweep",

@@ -48,6 +48,8 @@ from ._sylva import (
     load_scene_file,
     parse_experiment,
     per_patch_output_limit,
+    output_formats,
+    output_names,
     read_obj,
     read_sweep,
     run_sweep,
@@ -174,7 +176,7 @@ def write_brf_plot(brf: BrfTable, png: Union[str, os.PathLike], *, title: str = 
 __all__ = [
     "Error", "InputError", "IoError", "LimitError", "InternalError",
     "Experiment", "load_experiment", "parse_experiment", "to_yaml", "run_experiment", "run_sweep", "read_sweep",
-    "per_patch_output_limit",
+    "per_patch_output_limit", "output_formats", "output_names",
     "RunResult", "BrfTable", "ViewFractions", "EnergyBudget", "PatchResults", "RadiosityStatus", "PhotonResult",
     "Scene", "Tile", "load_scene_file", "build_scene", "read_obj", "write_obj", "write_ply", "write_scene_picture",
     "ObjComponentSource",

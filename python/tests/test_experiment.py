@@ -136,3 +136,16 @@ def test_sweep_of_a_file(small, tmp_path):
     r = sylva.run_sweep(file, tmp_path / "out")
     assert r["runs"] == 2 and r["scenes_built"] == 1
     assert (tmp_path / "out" / "brf.csv").exists()
+
+
+def test_the_outputs_come_from_one_catalogue(small, tmp_path):
+    formats = {f["name"]: f for f in sylva.output_formats()}
+    assert sylva.output_names()[0] == "brf.csv" and "plots" in sylva.output_names()
+    units = {c["name"]: c["unit"] for c in formats["energy.csv"]["columns"]}
+    assert units["incident_w"] == "W" and units["albedo"] == "1"
+    assert formats["patches.csv"]["per_patch"] and formats["brf.csv"]["photon_twin"]
+    # The tables a run writes have the catalogue's columns.
+    r = sylva.run_experiment(small, tmp_path / "out", outputs=["brf.csv"])
+    header = (tmp_path / "out" / "brf.csv").read_text().splitlines()[0].split(",")
+    assert header == [c["name"] for c in formats["brf.csv"]["columns"]]
+    assert [p.name for p in map(__import__("pathlib").Path, r.files)] == ["brf.csv", "run.json"]

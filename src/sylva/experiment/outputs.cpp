@@ -6,30 +6,36 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <sylva/formats/outputs.hpp>
+
 namespace sylva {
 namespace {
 
-constexpr std::array<std::string_view, 9> k_names = {"brf.csv",   "brf.nc",      "fractions.csv", "energy.csv", "patches.csv",
-                                                     "scene.ply", "compare.csv", "plots",         "images"};
 constexpr std::string_view k_default = "default", k_all = "all";
 
-bool per_patch(std::string_view name) { return name == "patches.csv" || name == "scene.ply"; }
+// Whether the files a selection names have one row or face per patch (formats/outputs.hpp).
+bool per_patch(std::string_view selection) {
+  for (const OutputFormat& f : output_formats())
+    if (f.selection == selection && f.per_patch) return true;
+  return false;
+}
 
 std::string accepted() {
-  std::string s;
-  for (std::string_view n : k_names) s += fmt::format("{}{}", s.empty() ? "" : ", ", n);
-  return fmt::format("{}, {}, {}", s, k_default, k_all);
+  return fmt::format("{}, {}, {}", fmt::join(output_names(), ", "), k_default, k_all);
 }
 
 }  // namespace
 
-std::span<const std::string_view> output_names() { return k_names; }
+const std::vector<std::string>& output_names() {
+  static const std::vector<std::string> names = output_selections();
+  return names;
+}
 
 OutputSelection parse_output_selection(std::vector<std::string> names, const SourceLocation& where) {
   if (names.empty()) throw InputError(where, fmt::format("outputs: the list is empty (names: {})", accepted()));
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string& n = names[i];
-    if (n != k_all && n != k_default && std::find(k_names.begin(), k_names.end(), n) == k_names.end())
+    if (n != k_all && n != k_default && std::find(output_names().begin(), output_names().end(), n) == output_names().end())
       throw InputError(where, fmt::format("outputs[{}] = '{}' is not an output (names: {})", i, n, accepted()));
   }
   return {std::move(names)};
@@ -50,11 +56,8 @@ OutputSelection parse_output_flag(const std::string& list) {
 }
 
 std::string output_of(std::string_view file) {
-  std::string f(file);
-  if (const auto at = f.find("_photon."); at != std::string::npos) f.erase(at, 7);
-  if (f.starts_with("image_")) return "images";
-  if (f == "brf.png" || f == "brf.svg" || f == "compare.png" || f.starts_with("brf_polar_")) return "plots";
-  return f;
+  const OutputFormat* f = format_of_file(file);
+  return f ? std::string(f->selection) : std::string(file);
 }
 
 OutputPlan::OutputPlan(const OutputSelection& selection, std::size_t patches) {
@@ -64,7 +67,7 @@ OutputPlan::OutputPlan(const OutputSelection& selection, std::size_t patches) {
   const bool all = asked(k_all), by_default = selection.names.empty() || asked(k_default);
   const bool large = patches > per_patch_output_limit;
   std::vector<std::string> left_out;
-  for (std::string_view n : k_names) {
+  for (const std::string& n : output_names()) {
     if (all || asked(n)) m_chosen.emplace_back(n);
     else if (by_default && !(large && per_patch(n))) m_chosen.emplace_back(n);
     else if (by_default) left_out.emplace_back(n);

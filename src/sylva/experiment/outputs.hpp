@@ -21,8 +21,9 @@ namespace sylva {
 // scene.ply: 10^5 patches make a scene.ply of about 10 MB; 10^7, gigabytes.
 inline constexpr std::size_t per_patch_output_limit = 100000;
 
-// The files and groups `outputs:` names, in the order they are written; it also takes `default` and `all`.
-std::span<const std::string_view> output_names();
+// The files and groups `outputs:` names, in the order they are written (formats/outputs.hpp); it also
+// takes `default` and `all`.
+const std::vector<std::string>& output_names();
 
 // What was asked for, checked against output_names().
 struct OutputSelection {

@@ -230,7 +230,7 @@ void write_polar_plot(const PolarSpec& p, const std::filesystem::path& png) {
 }
 
 void write_plot(const PlotSpec& spec, const std::filesystem::path& png, const std::filesystem::path& svg) {
-  {
+  if (!png.empty()) {
     cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, spec.width, spec.height);
     cairo_t* cr = cairo_create(s);
     draw(cr, spec);

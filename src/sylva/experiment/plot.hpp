@@ -34,7 +34,7 @@ struct PolarSpec {
 };
 void write_polar_plot(const PolarSpec& spec, const std::filesystem::path& png);
 
-// Writes the plot to `png` and, if not empty, `svg`, each atomically. Throws IoError on failure.
+// Writes the plot to `png` and `svg`, each if not empty and atomically. Throws IoError on failure.
 void write_plot(const PlotSpec& spec, const std::filesystem::path& png, const std::filesystem::path& svg = {});
 
 }  // namespace sylva

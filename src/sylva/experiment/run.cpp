@@ -134,7 +134,8 @@ void write_compare_plot(const Experiment& x, const std::vector<SolverComparison>
 
 std::string brf_kind(const Experiment& x) { return x.world.light().diffuse_fraction > 0 ? "HDRF" : "BRF"; }
 
-void write_brf_plot(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& out) {
+void write_brf_plot(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& png,
+                    const std::filesystem::path& svg) {
   const Illumination& light = x.world.light();
   PlotSpec p;
   p.title = fmt::format("{}: BRF, sun zenith {:g}, azimuth {:g}", x.name, light.sun_zenith_deg, light.sun_azimuth_deg);
@@ -145,7 +146,7 @@ void write_brf_plot(const Experiment& x, const std::vector<BrfView>& brf, const 
   });
   p.marker_x = light.sun_zenith_deg;
   p.marker_label = "sun";
-  write_plot(p, out / "brf.png", out / "brf.svg");
+  write_plot(p, png, svg);
 }
 
 // A hemispherical grid: one polar map per band.
@@ -166,92 +167,143 @@ void write_polar_plot(const Experiment& x, const std::vector<BrfView>& brf, std:
   write_polar_plot(p, path);
 }
 
-// Writes the files of the run's OutputPlan in the order planned_outputs() names them; `wrote` records each.
-class OutputWriter {
- public:
-  OutputWriter(const Experiment& x, const RunOptions& o, RunResult& res)
-      : m_x(x), m_out(o.out), m_res(res), m_plan(o.outputs_of(x), x.world.elements().patches) {}
+void write_image(const Experiment& x, const RadianceField& field, const ImageSpec& im, const std::filesystem::path& path) {
+  const RadianceImage img = render_radiance(field, im.view, im.width, im.height);
+  const BandSet& bands = x.bands;
+  if (im.band == "rgb")
+    write_true_colour_png(img, *bands.find("red"), *bands.find("green"), *bands.find("blue"), path);
+  else
+    write_false_colour_png(img, *bands.find(im.band), path);
+}
 
-  const OutputPlan& plan() const { return m_plan; }
+// What the writers of a run's files read: the experiment, the solvers' runs, the folder.
+struct OutputJob {
+  const Experiment& x;
+  const RunResult& res;
+  std::filesystem::path out;
+  // Made by the first writer that needs them.
+  std::optional<std::vector<SolverComparison>> comparison;
+  std::unique_ptr<RadianceField> field;
 
-  // brf, fractions, energy and per-patch tables of one solver, named with `suffix` (_photon).
-  void tables(const SolverRun& run, const std::string& suffix, bool with_geometry) {
-    text("brf" + suffix + ".csv", [&] { return brf_csv_header() + brf_csv_rows(m_x.bands, run.brf); });
-    if (m_plan.writes("brf.nc")) {
-      write_brf_netcdf(m_x, run, path("brf" + suffix + ".nc"));
-      wrote("brf" + suffix + ".nc");
-    }
-    if (run.solution.brf_estimates.empty() && suffix.empty()) text("fractions.csv", [&] { return fractions_csv(run.brf); });
-    text("energy" + suffix + ".csv", [&] { return energy_csv(m_x.bands, run.solution.energy); });
-    if (m_plan.writes("patches.csv")) {
-      write_patch_csv(m_x.world, run.solution, path("patches" + suffix + ".csv"));
-      wrote("patches" + suffix + ".csv");
-    }
-    if (!with_geometry || !m_plan.writes("scene.ply")) return;
-    write_patch_ply(m_x.world, run.solution, path("scene.ply"));
-    wrote("scene.ply");
+  const std::vector<SolverComparison>& compared() {
+    if (!comparison) comparison = compare_solvers(res.primary().brf, res.photon()->brf);
+    return *comparison;
   }
-
-  void comparison(const SolverRun& radiosity, const SolverRun& photon) {
-    const auto rows = compare_solvers(radiosity.brf, photon.brf);
-    text("compare.csv", [&] { return comparison_csv(m_x.bands, rows); });
-    if (m_x.view_layout != ViewLayout::plane || !m_plan.has("plots")) return;
-    write_compare_plot(m_x, rows, path("compare.png"));
-    wrote("compare.png");
+  const RadianceField& radiance(const SolverRun& run) {
+    if (!field) field = std::make_unique<RadianceField>(x.world, run.solution);
+    return *field;
   }
-
-  void plots(const std::vector<BrfView>& brf) {
-    // A list of views has no grid or plane to draw them on: brf.csv has them.
-    if (m_x.view_layout == ViewLayout::list || !m_plan.has("plots")) return;
-    if (m_x.view_layout == ViewLayout::plane) {
-      write_brf_plot(m_x, brf, m_out);
-      wrote("brf.png");
-      wrote("brf.svg");
-      return;
-    }
-    for (std::size_t b = 0; b < m_x.bands.size(); ++b) {
-      const std::string name = fmt::format("brf_polar_{}.png", m_x.bands[b].name);
-      write_polar_plot(m_x, brf, b, path(name));
-      wrote(name);
-    }
-  }
-
-  void images(const RadiativeSolution& solution) {
-    if (m_x.images.empty() || !m_plan.has("images")) return;
-    const RadianceField field(m_x.world, solution);
-    for (std::size_t i = 0; i < m_x.images.size(); ++i) {
-      const ImageSpec& im = m_x.images[i];
-      const RadianceImage img = render_radiance(field, im.view, im.width, im.height);
-      const std::string name = fmt::format("image_{}_{}.png", i, im.band);
-      const BandSet& bands = m_x.bands;
-      if (im.band == "rgb")
-        write_true_colour_png(img, *bands.find("red"), *bands.find("green"), *bands.find("blue"), path(name));
-      else
-        write_false_colour_png(img, *bands.find(im.band), path(name));
-      wrote(name);
-    }
-  }
-
-  // A table whose text `content` makes, if the plan has it.
-  template <typename Content> void text(const std::string& name, Content&& content) {
-    if (!m_plan.writes(name)) return;
-    write_text(path(name), content());
-    wrote(name);
-  }
-
- private:
-  std::filesystem::path path(const std::string& name) const { return m_out / name; }
-  // An interruption while the outputs are written stops between two files: those written are complete.
-  void wrote(const std::string& name) {
-    m_res.files.push_back(path(name));
-    throw_if_cancelled("writing the outputs");
-  }
-
-  const Experiment& m_x;
-  std::filesystem::path m_out;
-  RunResult& m_res;
-  OutputPlan m_plan;
 };
+
+// One file (or one pattern of files) of a run: its format in the catalogue (formats/outputs.hpp), whose
+// run it holds (the _photon twin of `solver: both` holds the photons'), when it applies, and its writer.
+// planned_outputs() and run_experiment() both walk output_rows(), in its order.
+struct OutputRow {
+  std::string_view format;
+  bool photon = false;
+  bool (*applies)(const Experiment&);
+  void (*write)(OutputJob& job, const SolverRun& run, const std::filesystem::path& file, std::size_t index);
+};
+
+bool always(const Experiment&) { return true; }
+bool with_radiosity(const Experiment& x) { return x.solver != SolverKind::photon; }
+bool with_both(const Experiment& x) { return x.solver == SolverKind::both; }
+bool in_planes(const Experiment& x) { return x.view_layout == ViewLayout::plane; }
+bool both_in_planes(const Experiment& x) { return with_both(x) && in_planes(x); }
+bool on_a_grid(const Experiment& x) { return x.view_layout == ViewLayout::hemisphere; }
+
+void write_brf_table(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t) {
+  write_text(f, brf_csv_header() + brf_csv_rows(j.x.bands, run.brf));
+}
+void write_brf_nc(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t) { write_brf_netcdf(j.x, run, f); }
+void write_fractions(OutputJob&, const SolverRun& run, const std::filesystem::path& f, std::size_t) {
+  write_text(f, fractions_csv(run.brf));
+}
+void write_energy(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t) {
+  write_text(f, energy_csv(j.x.bands, run.solution.energy));
+}
+void write_patches(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t) {
+  write_patch_csv(j.x.world, run.solution, f);
+}
+void write_ply(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t) {
+  write_patch_ply(j.x.world, run.solution, f);
+}
+void write_compare_table(OutputJob& j, const SolverRun&, const std::filesystem::path& f, std::size_t) {
+  write_text(f, comparison_csv(j.x.bands, j.compared()));
+}
+void write_compare_png(OutputJob& j, const SolverRun&, const std::filesystem::path& f, std::size_t) {
+  write_compare_plot(j.x, j.compared(), f);
+}
+void write_brf_png(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t) {
+  write_brf_plot(j.x, run.brf, f, {});
+}
+void write_brf_svg(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t) {
+  write_brf_plot(j.x, run.brf, {}, f);
+}
+void write_polar(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t band) {
+  write_polar_plot(j.x, run.brf, band, f);
+}
+void write_picture(OutputJob& j, const SolverRun& run, const std::filesystem::path& f, std::size_t image) {
+  write_image(j.x, j.radiance(run), j.x.images[image], f);
+}
+
+std::span<const OutputRow> output_rows() {
+  static const OutputRow rows[] = {
+      {"brf.csv", false, always, write_brf_table},
+      {"brf.nc", false, always, write_brf_nc},
+      {"fractions.csv", false, with_radiosity, write_fractions},
+      {"energy.csv", false, always, write_energy},
+      {"patches.csv", false, always, write_patches},
+      {"scene.ply", false, always, write_ply},
+      {"brf.csv", true, with_both, write_brf_table},
+      {"brf.nc", true, with_both, write_brf_nc},
+      {"energy.csv", true, with_both, write_energy},
+      {"patches.csv", true, with_both, write_patches},
+      {"compare.csv", false, with_both, write_compare_table},
+      {"compare.png", false, both_in_planes, write_compare_png},
+      {"brf.png", false, in_planes, write_brf_png},
+      {"brf.svg", false, in_planes, write_brf_svg},
+      {"brf_polar_<band>.png", false, on_a_grid, write_polar},
+      {"image_<n>_<band>.png", false, with_radiosity, write_picture},
+  };
+  return rows;
+}
+
+// The files of a row in a run of `x`: its name (with _photon for the twin), or one per band or picture.
+std::vector<std::string> files_of(const OutputRow& row, const Experiment& x) {
+  const std::string name(row.format);
+  if (name == "brf_polar_<band>.png") {
+    std::vector<std::string> out;
+    for (const Band& b : x.bands) out.push_back(fmt::format("brf_polar_{}.png", b.name));
+    return out;
+  }
+  if (name == "image_<n>_<band>.png") {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < x.images.size(); ++i) out.push_back(fmt::format("image_{}_{}.png", i, x.images[i].band));
+    return out;
+  }
+  if (!row.photon) return {name};
+  const std::size_t dot = name.rfind('.');
+  return {name.substr(0, dot) + "_photon" + name.substr(dot)};
+}
+
+// Writes the files of the run's OutputPlan in the order planned_outputs() names them; `wrote` records each.
+void write_outputs(const Experiment& x, const RunOptions& o, RunResult& res) {
+  const OutputPlan plan(o.outputs_of(x), x.world.elements().patches);
+  res.skipped = plan.skipped();
+  OutputJob job{x, res, o.out, std::nullopt, nullptr};
+  for (const OutputRow& row : output_rows()) {
+    if (!row.applies(x)) continue;
+    const std::vector<std::string> files = files_of(row, x);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (!plan.writes(files[i])) continue;
+      row.write(job, row.photon ? *res.photon() : res.primary(), o.out / files[i], i);
+      res.files.push_back(o.out / files[i]);
+      // An interruption while the outputs are written stops between two files: those written are complete.
+      throw_if_cancelled("writing the outputs");
+    }
+  }
+}
 
 const char* solver_kind_name(SolverKind k) {
   return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
@@ -429,19 +481,12 @@ std::string energy_csv_rows(const BandSet& bands, const EnergyBudget& e, const s
 }
 
 std::vector<std::string> planned_outputs(const Experiment& x, const RunOptions& o) {
-  std::vector<std::string> f{"brf.csv", "brf.nc"};
-  if (x.solver != SolverKind::photon) f.insert(f.end(), {"fractions.csv"});
-  f.insert(f.end(), {"energy.csv", "patches.csv", "scene.ply"});
-  if (x.solver == SolverKind::both) {
-    f.insert(f.end(), {"brf_photon.csv", "brf_photon.nc", "energy_photon.csv", "patches_photon.csv", "compare.csv"});
-    if (x.view_layout == ViewLayout::plane) f.push_back("compare.png");
-  }
-  if (x.view_layout == ViewLayout::plane) f.insert(f.end(), {"brf.png", "brf.svg"});
-  else if (x.view_layout == ViewLayout::hemisphere)
-    for (const Band& b : x.bands) f.push_back(fmt::format("brf_polar_{}.png", b.name));
-  for (std::size_t i = 0; i < x.images.size(); ++i) f.push_back(fmt::format("image_{}_{}.png", i, x.images[i].band));
   const OutputPlan plan(o.outputs_of(x), x.world.elements().patches);
-  std::erase_if(f, [&](const std::string& name) { return !plan.writes(name); });
+  std::vector<std::string> f;
+  for (const OutputRow& row : output_rows())
+    if (row.applies(x))
+      for (const std::string& file : files_of(row, x))
+        if (plan.writes(file)) f.push_back(file);
   f.push_back("run.json");
   return f;
 }
@@ -469,15 +514,7 @@ RunResult run_experiment(const Experiment& x, const RunOptions& o) {
     if (!sun.warning.empty()) res.warnings.push_back(sun.warning);
   }
 
-  OutputWriter out(x, o, res);
-  res.skipped = out.plan().skipped();
-  out.tables(res.primary(), "", true);
-  if (x.solver == SolverKind::both) {
-    out.tables(*res.photon(), "_photon", false);
-    out.comparison(res.primary(), *res.photon());
-  }
-  out.plots(res.primary().brf);
-  out.images(res.primary().solution);
+  write_outputs(x, o, res);
   res.seconds_total = since(t0);
   write_text(o.out / "run.json", run_json(x, res).dump(2) + "\n");
   res.files.push_back(o.out / "run.json");

@@ -20,6 +20,6 @@ add_library(sylva_report
   ${report_assets_header}
 )
 target_compile_definitions(sylva_report PRIVATE SYLVA_THREE_JS_DIR="${SYLVA_THREE_JS_DIR}")
-target_link_libraries(sylva_report PUBLIC sylva::core PRIVATE nlohmann_json::nlohmann_json fmt::fmt sylva_warnings)
+target_link_libraries(sylva_report PUBLIC sylva::core sylva::formats PRIVATE nlohmann_json::nlohmann_json fmt::fmt sylva_warnings)
 add_dependencies(sylva_report sylva_version_info)
 add_library(sylva::report ALIAS sylva_report)

@@ -51,8 +51,8 @@ std::size_t CsvTable::column(std::string_view name) const {
   return std::size_t(it - columns.begin());
 }
 
-CsvTable read_csv_table(const std::filesystem::path& path, std::initializer_list<std::string_view> text_columns,
-                        std::initializer_list<std::string_view> required) {
+CsvTable read_csv_table(const std::filesystem::path& path, const std::vector<std::string_view>& text_columns,
+                        const std::vector<std::string_view>& required) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("cannot open '{}'", path.string()));
   CsvTable t;

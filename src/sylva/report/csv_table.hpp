@@ -27,7 +27,7 @@ struct CsvTable {
 // numbers). `required` columns must be in the header. Throws IoError if the file cannot be read and
 // InputError naming file:line and the cell on anything else: no header, a row of the wrong length, a cell
 // that is not a number, a missing column, no rows.
-CsvTable read_csv_table(const std::filesystem::path& path, std::initializer_list<std::string_view> text_columns,
-                        std::initializer_list<std::string_view> required);
+CsvTable read_csv_table(const std::filesystem::path& path, const std::vector<std::string_view>& text_columns,
+                        const std::vector<std::string_view>& required);
 
 }  // namespace sylva

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include <sylva/formats/outputs.hpp>
 #include <sylva/core/error.hpp>
 #include <sylva/report/run_folder.hpp>
 
@@ -35,21 +37,23 @@ void check_run_json(const fs::path& path, const std::string& text) {
                     path.string()));
 }
 
-// The tables a report reads: file stem, text columns, required columns (the writers are in
-// experiment/run.cpp, photon/compare.cpp and experiment/compare.cpp).
+// The tables a report reads, with their text and required columns, as the catalogue of a run folder's
+// files gives them (formats/outputs.hpp); patches.csv is not read (the 3D view reads scene.ply).
 void read_tables(const fs::path& dir, std::map<std::string, CsvTable>& tables) {
-  const auto read = [&](const std::string& stem, std::initializer_list<std::string_view> text,
-                        std::initializer_list<std::string_view> required) {
-    const fs::path p = dir / (stem + ".csv");
-    if (fs::is_regular_file(p)) tables.emplace(stem, read_csv_table(p, text, required));
-  };
-  for (const char* stem : {"brf", "brf_photon"})
-    read(stem, {"band"}, {"band", "wavelength_nm", "vza_deg", "vaa_deg", "brf", "stderr"});
-  for (const char* stem : {"energy", "energy_photon"})
-    read(stem, {"band"}, {"band", "wavelength_nm", "incident_w", "albedo"});
-  read("fractions", {}, {"vza_deg", "vaa_deg"});
-  read("compare", {"band"}, {"band", "vza_deg", "vaa_deg", "brf_radiosity", "brf_photon", "difference", "combined_stderr"});
-  read("nd", {"band"}, {"band", "wavelength_nm", "vza_deg", "vaa_deg", "brf_a", "brf_b", "nd", "nd_stderr"});
+  for (const OutputFormat& f : output_formats()) {
+    if (f.kind != OutputKind::table || f.per_patch) continue;
+    std::vector<std::string_view> text, required;
+    for (const ColumnFormat& c : f.columns) {
+      if (c.text) text.push_back(c.name);
+      if (c.required) required.push_back(c.name);
+    }
+    const std::string stem(f.name.substr(0, f.name.rfind('.')));
+    for (const std::string& s : {stem, stem + "_photon"}) {
+      if (s != stem && !f.photon_twin) continue;
+      const fs::path p = dir / (s + ".csv");
+      if (fs::is_regular_file(p)) tables.emplace(s, read_csv_table(p, text, required));
+    }
+  }
 }
 
 Picture read_picture(const fs::path& path) {

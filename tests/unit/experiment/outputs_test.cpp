@@ -1,7 +1,15 @@
 #include <gtest/gtest.h>
 
-#include <sylva/experiment/outputs.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
+#include <sylva/experiment/experiment.hpp>
+#include <sylva/experiment/outputs.hpp>
+#include <sylva/experiment/run.hpp>
+#include <sylva/formats/outputs.hpp>
+
+#include "support/experiments.hpp"
 #include "support/fixtures.hpp"
 
 using namespace sylva;
@@ -68,4 +76,58 @@ TEST(Outputs, BadNamesAreNamedWithTheAcceptedOnes) {
   EXPECT_EQ(test::error_of([] { parse_output_flag(" , "); }).substr(0, 30), "--outputs: outputs: the list i");
   const OutputSelection s = parse_output_flag(" brf.csv ,plots");
   EXPECT_EQ(s.names, (std::vector<std::string>{"brf.csv", "plots"}));
+}
+
+// docs/formats.md holds the columns of every table as the catalogue generates them, between
+// `<!-- columns -->` and `<!-- end columns -->`, with a blank line either side.
+TEST(OutputFormats, TheDocsShowEveryColumn) {
+  std::ifstream in(std::string(SYLVA_SOURCE_DIR) + "/docs/formats.md");
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str(), open = "<!-- columns -->\n", close = "<!-- end columns -->";
+  const std::size_t a = text.find(open), b = text.find(close);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(text.substr(a + open.size(), b - a - open.size()), "\n" + output_columns_markdown() + "\n")
+      << "docs/formats.md's columns differ from the catalogue's (sylva options --columns prints them)";
+}
+
+// The tables a run writes have the catalogue's columns, in its order (patterns expanded).
+TEST(OutputFormats, TheWritersWriteTheCataloguesColumns) {
+  namespace fs = std::filesystem;
+  const fs::path out = test::fresh_temp_dir("formats") / "out";
+  const Experiment x = parse_experiment(test::small_canopy_yaml, "x.yaml");
+  run_experiment(x, {out, false});
+  for (const char* file : {"brf.csv", "fractions.csv", "energy.csv", "patches.csv"}) {
+    std::ifstream t(out / file);
+    std::string header;
+    std::getline(t, header);
+    std::string expected;
+    for (const ColumnFormat& c : format_of_file(file)->columns) {
+      std::string name(c.name);
+      std::vector<std::string> names;
+      if (const auto at = name.find('<'); at != std::string::npos) {
+        const std::string what = name.substr(at, name.find('>') - at + 1);
+        const std::vector<std::string> values = what == "<band>" ? std::vector<std::string>{"red", "nir"}
+                                                                 : std::vector<std::string>{"leaf", "soil"};
+        for (const std::string& v : values) names.push_back(name.substr(0, at) + v + name.substr(at + what.size()));
+      } else {
+        names.push_back(name);
+      }
+      if (name.find("stderr") != std::string::npos && name != "stderr") continue;  // photon tracing only
+      for (const std::string& n : names) expected += (expected.empty() ? "" : ",") + n;
+    }
+    if (std::string(file) == "patches.csv") {
+      // One group of three columns per band: h_front, h_back, absorbed.
+      expected = "patch,component,plant,organ,area_m2,sunlit_fraction,h_front_red,h_back_red,absorbed_red,h_front_nir,"
+                 "h_back_nir,absorbed_nir";
+    }
+    EXPECT_EQ(header, expected) << file;
+  }
+  EXPECT_EQ(format_of_file("brf_photon.csv"), &output_format("brf.csv"));
+  EXPECT_EQ(format_of_file("brf_polar_nir.png"), &output_format("brf_polar_<band>.png"));
+  EXPECT_EQ(format_of_file("image_0_rgb.png"), &output_format("image_<n>_<band>.png"));
+  EXPECT_EQ(format_of_file("fractions_photon.csv"), nullptr);  // photons write no fractions
+  EXPECT_EQ(format_of_file("notes.txt"), nullptr);
+  fs::remove_all(out.parent_path());
 }

@@ -5,10 +5,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SYLVA_BUILD_TESTS "Build the unit and verification tests" ON)
-option(SYLVA_BUILD_BENCH "Build the benchmarks" ON)
+# Tests, benchmarks and the Python module are built by default only when sylva is the top-level project: a
+# project that adds it as a subdirectory gets the libraries and the command-line tool alone.
+option(SYLVA_BUILD_TESTS "Build the unit and verification tests" ${PROJECT_IS_TOP_LEVEL})
+option(SYLVA_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(SYLVA_INSTALL "Install rules for the libraries, headers, tool and CMake package" ${PROJECT_IS_TOP_LEVEL})
 include(python/detect.cmake)
-option(SYLVA_BUILD_PYTHON "Build the Python module (python/)" ${SYLVA_PYTHON_AVAILABLE})
+set(sylva_python_default OFF)
+if(PROJECT_IS_TOP_LEVEL AND SYLVA_PYTHON_AVAILABLE)
+  set(sylva_python_default ON)
+endif()
+option(SYLVA_BUILD_PYTHON "Build the Python module (python/)" ${sylva_python_default})
 if(SYLVA_BUILD_PYTHON)
   # The module is a shared object that links the static libraries.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -40,12 +47,15 @@ if(SYLVA_WITH_MPI AND NOT MPI_CXX_FOUND)
 endif()
 
 add_library(sylva_warnings INTERFACE)
-target_compile_options(sylva_warnings INTERFACE -Wall -Wextra)
+target_compile_options(sylva_warnings INTERFACE "$<BUILD_INTERFACE:-Wall;-Wextra>")
 
 include(cmake/version.cmake)
 
 add_subdirectory(src/sylva)
 add_subdirectory(apps/sylva)
+if(SYLVA_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
 if(SYLVA_BUILD_TESTS)
   find_package(GTest REQUIRED)

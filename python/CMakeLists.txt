@@ -48,4 +48,8 @@ if(SYLVA_BUILD_TESTS)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SYLVA_CLI=$<TARGET_FILE:sylva_cli>;SYLVA_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 300)
+  # pip install . from the repository root into a venv, building through this build (setup.py).
+  add_test(NAME python.pip_install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 900 RESOURCE_LOCK sylva_python_build)
 endif()

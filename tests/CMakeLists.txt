@@ -26,3 +26,9 @@ add_subdirectory(cli)
 add_subdirectory(report)
 add_subdirectory(distributed)
 add_subdirectory(fuzz)
+
+# An installed sylva used by a project of its own through find_package(sylva) (tests/downstream/).
+if(SYLVA_INSTALL)
+  add_test(NAME downstream.find_package COMMAND ${PROJECT_SOURCE_DIR}/tests/downstream/run.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(downstream.find_package PROPERTIES TIMEOUT 900)
+endif()

@@ -1,5 +1,5 @@
 set(grammar_files ${PROJECT_SOURCE_DIR}/data/plants/aspen.lsys ${PROJECT_SOURCE_DIR}/data/plants/grass.lsys)
-set(grammar_header ${CMAKE_BINARY_DIR}/generated/sylva/plants/builtin_grammars.hpp)
+set(grammar_header ${PROJECT_BINARY_DIR}/generated/sylva/plants/builtin_grammars.hpp)
 string(REPLACE ";" "|" grammar_list "${grammar_files}")
 add_custom_command(OUTPUT ${grammar_header}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${grammar_header} -DFILES=${grammar_list} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_grammars.cmake

@@ -3,7 +3,7 @@ set(SYLVA_THREE_JS_DIR "/usr/share/javascript/three" CACHE PATH
     "Debian libjs-three's folder, read when a report is written (three.min.js, examples/js/controls/OrbitControls.js)")
 
 set(report_assets ${CMAKE_CURRENT_SOURCE_DIR}/report.js ${CMAKE_CURRENT_SOURCE_DIR}/report.css)
-set(report_assets_header ${CMAKE_BINARY_DIR}/generated/sylva/report/assets.hpp)
+set(report_assets_header ${PROJECT_BINARY_DIR}/generated/sylva/report/assets.hpp)
 add_custom_command(OUTPUT ${report_assets_header}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${report_assets_header} -DJS=${CMAKE_CURRENT_SOURCE_DIR}/report.js
           -DCSS=${CMAKE_CURRENT_SOURCE_DIR}/report.css -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/compare.hpp>
+#include <sylva/experiment/run/compare.hpp>
 
 #include "commands.hpp"
 

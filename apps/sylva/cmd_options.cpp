@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include <memory>
-#include <sylva/experiment/option_tables.hpp>
+#include <sylva/experiment/spec/option_tables.hpp>
 #include <sylva/formats/outputs.hpp>
 
 #include "commands.hpp"

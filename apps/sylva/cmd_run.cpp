@@ -5,9 +5,10 @@
 #include <fmt/format.h>
 
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/estimate.hpp>
-#include <sylva/experiment/run.hpp>
-#include <sylva/experiment/sweep.hpp>
+#include <sylva/experiment/run/estimate.hpp>
+#include <sylva/experiment/output/writers.hpp>
+#include <sylva/experiment/run/run.hpp>
+#include <sylva/experiment/run/sweep.hpp>
 #include <sylva/report/report.hpp>
 
 #include "commands.hpp"

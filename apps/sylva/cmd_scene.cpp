@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/scene_file.hpp>
-#include <sylva/experiment/structure_report.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
+#include <sylva/experiment/assembly/structure_report.hpp>
 #include <sylva/scene/mesh_io.hpp>
 #include <sylva/sensors/scene_picture.hpp>
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include <sylva/experiment/plot.hpp>
+#include <sylva/experiment/output/plot.hpp>
 
 namespace {
 

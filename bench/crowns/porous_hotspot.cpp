@@ -17,7 +17,7 @@
 #include <vector>
 
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/plot.hpp>
+#include <sylva/experiment/output/plot.hpp>
 #include <sylva/radiosity/solver.hpp>
 #include <sylva/sensors/brf.hpp>
 

@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include <sylva/core/progress.hpp>
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 
 using namespace sylva;
 

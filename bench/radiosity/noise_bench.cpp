@@ -16,7 +16,7 @@
 #include <vector>
 
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/run/run.hpp>
 #include <sylva/radiative/replicates.hpp>
 #include <sylva/radiosity/solver.hpp>
 #include <sylva/sensors/brf.hpp>

@@ -28,9 +28,9 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
-#include <sylva/experiment/estimate.hpp>
+#include <sylva/experiment/run/estimate.hpp>
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/run/run.hpp>
 
 using namespace sylva;
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 #include <memory>
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
-#include <sylva/experiment/run.hpp>
-#include <sylva/experiment/sweep.hpp>
+#include <sylva/experiment/run/run.hpp>
+#include <sylva/experiment/run/sweep.hpp>
 #include <sylva/formats/outputs.hpp>
 #include <sylva/version_info.hpp>
 
@@ -341,21 +341,84 @@ void bind_experiment(py::module_& m) {
         "The names `outputs:` (and run_experiment's outputs=) accepts besides 'default' and 'all'.");
 
   m.def(
+      "_solve_experiment",
+      [](ExperimentPtr x) {
+        py::gil_scoped_release release;
+        return Run{x, solve_experiment(*x)};
+      },
+      py::arg("experiment"), "Solves and senses an experiment in memory, writing nothing (sylva.Experiment.solve).");
+  m.def(
+      "_write_run",
+      [](Run& run, const std::filesystem::path& out, bool force, std::optional<std::vector<std::string>> outputs) {
+        RunOptions o{out, force};
+        if (outputs) o.outputs = parse_output_selection(*outputs, SourceLocation{"outputs="});
+        {
+          py::gil_scoped_release release;
+          write_run(*run.experiment, run.result, o);
+        }
+        return run.result.files;
+      },
+      py::arg("run"), py::arg("out"), py::arg("force") = false, py::arg("outputs") = py::none(),
+      "Writes a solved run's folder (sylva.RunResult.write); returns the files written.");
+  m.def(
+      "_solve_sweep",
+      [](const ExperimentSpec& spec) {
+        SweepResult counts;
+        std::vector<SweepRun> runs;
+        {
+          py::gil_scoped_release release;
+          runs = solve_sweep(spec, &counts);
+        }
+        py::list axes, out;
+        for (const SweepAxis& a : read_sweep(spec)) axes.append(py::make_tuple(a.key, a.values));
+        for (SweepRun& r : runs) out.append(py::make_tuple(r.values, Run{r.experiment, std::move(r.result)}));
+        py::dict d;
+        d["axes"] = axes;
+        d["runs"] = out;
+        d["scenes_built"] = counts.scenes_built;
+        d["solvers_made"] = counts.solvers_made;
+        d["seconds_total"] = counts.seconds_total;
+        return d;
+      },
+      py::arg("spec"), "Runs every combination of a sweep in memory (sylva.run_sweep without a folder).");
+  py::class_<ExperimentSpec>(m, "_Spec", "An experiment's specification, before it is built (sylva.load reads one).")
+      .def_readonly("file", &ExperimentSpec::file)
+      .def_readonly("text", &ExperimentSpec::text)
+      .def_property_readonly("is_sweep", &ExperimentSpec::is_sweep);
+  m.def("_load_spec", [](const std::filesystem::path& file) { return ExperimentSpec::load(file); }, py::arg("file"));
+  m.def(
+      "_parse_spec", [](py::handle source, const std::string& name) { return ExperimentSpec::parse(text_of(source), name); },
+      py::arg("source"), py::arg("name") = "<dict>");
+  m.def(
+      "_build",
+      [](const ExperimentSpec& spec) {
+        py::gil_scoped_release release;
+        auto x = std::make_shared<Experiment>(build(spec));
+        if (x->path.empty()) {
+          x->path = spec.file;
+          x->name = std::filesystem::path(spec.file).stem().string();
+        }
+        return x;
+      },
+      py::arg("spec"), "Builds an experiment from its specification (sylva.load).");
+
+  m.def(
       "run_sweep",
-      [](const std::filesystem::path& file, const std::filesystem::path& out, bool force) {
+      [](const ExperimentSpec& spec, const std::filesystem::path& out, bool force) {
         SweepResult r;
         {
           py::gil_scoped_release release;
-          r = run_sweep(file, {out, force});
+          r = run_sweep(spec, {out, force});
         }
         py::dict d;
         d["runs"] = r.runs;
         d["scenes_built"] = r.scenes_built;
+        d["solvers_made"] = r.solvers_made;
         d["seconds_total"] = r.seconds_total;
         d["files"] = r.files;
         return d;
       },
-      py::arg("file"), py::arg("out"), py::arg("force") = false,
+      py::arg("spec"), py::arg("out"), py::arg("force") = false,
       "Runs every combination of an experiment file's `sweep:` section into the folder `out`, as\n"
       "`sylva run` does for such a file (one brf.csv with a leading column per swept key). Returns a\n"
       "dict: runs, scenes_built, seconds_total, files.");

@@ -1,6 +1,6 @@
 // The library's line plots (cairo, PNG and SVG), so that a BRF plot needs numpy alone.
 
-#include <sylva/experiment/plot.hpp>
+#include <sylva/experiment/output/plot.hpp>
 
 #include "bindings.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <memory>
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 #include <sylva/raycast/ray_caster.hpp>
 #include <sylva/scene/mesh_io.hpp>
 #include <sylva/scene/scene.hpp>

@@ -52,7 +52,6 @@ from ._sylva import (
     output_names,
     read_obj,
     read_sweep,
-    run_sweep,
     set_progress_mode,
     set_thread_count,
     thread_count,
@@ -72,6 +71,7 @@ from ._results import (
     PhotonResult,
     RadiosityStatus,
     RunResult,
+    SweepResult,
     ViewFractions,
     _build,
 )
@@ -88,6 +88,47 @@ def _experiment(source: ExperimentSource) -> Experiment:
     if isinstance(source, Mapping):
         return parse_experiment(source)
     return load_experiment(source)
+
+
+def _spec(source: Union[Mapping, str, os.PathLike], name: str = "<dict>"):
+    """The specification of a file (a path) or of a dict with the keys of one."""
+    if isinstance(source, Mapping):
+        return _sylva._parse_spec(source, name)
+    return _sylva._load_spec(os.fspath(source))
+
+
+def load(source: Union[Mapping, str, os.PathLike], name: str = "<dict>") -> Experiment:
+    """An experiment from a file's path or a dict with the keys of one, read, checked and built (its scene,
+    materials and views), nothing solved yet: experiment.solve() solves it in memory. `name` stands for a
+    dict's file in messages (their lines refer to sylva.to_yaml's text of it) and anchors its relative
+    paths. A file with a `sweep:` section is refused by solve(); run_sweep(source) runs its combinations.
+    Raises InputError naming file:line:column, the key and the value; IoError when a file is unreadable."""
+    return _sylva._build(_spec(source, name))
+
+
+def _solve(self: Experiment) -> RunResult:
+    """Solves and senses the experiment in memory, writing nothing: a RunResult with the BRF, energy budget
+    and per-patch results as numpy arrays, to_xarray() for brf.nc's Dataset, and write(folder) to write the
+    run's folder. Raises InputError for a sweep file (run_sweep runs it) and LimitError past the memory cap."""
+    return RunResult(_sylva._solve_experiment(self), None)
+
+
+Experiment.solve = _solve
+
+
+def run_sweep(source: Union[Mapping, str, os.PathLike], out: Optional[Union[str, os.PathLike]] = None,
+              force: bool = False, name: str = "<dict>"):
+    """Runs every combination of the `sweep:` section of a file (a path) or a dict (docs/experiment.md,
+    "Sweeps"), reusing the scene and form factors where that gives the same numbers.
+
+    With `out`: into that folder, as `sylva run` does for such a file (one brf.csv and energy.csv with a
+    leading column per swept key, run.json); returns a dict: runs, scenes_built, solvers_made,
+    seconds_total, files. Without: in memory, writing nothing; returns a SweepResult whose runs are
+    RunResults and whose to_xarray() is one Dataset with a dimension per swept key."""
+    spec = _spec(source, name)
+    if out is not None:
+        return _sylva.run_sweep(spec, os.fspath(out), force)
+    return SweepResult(_sylva._solve_sweep(spec))
 
 
 def run_experiment(experiment: ExperimentSource, out: Optional[Union[str, os.PathLike]] = None,
@@ -175,7 +216,8 @@ def write_brf_plot(brf: BrfTable, png: Union[str, os.PathLike], *, title: str = 
 
 __all__ = [
     "Error", "InputError", "IoError", "LimitError", "InternalError",
-    "Experiment", "load_experiment", "parse_experiment", "to_yaml", "run_experiment", "run_sweep", "read_sweep",
+    "Experiment", "load", "load_experiment", "parse_experiment", "to_yaml", "run_experiment", "run_sweep", "read_sweep",
+    "SweepResult",
     "per_patch_output_limit", "output_formats", "output_names",
     "RunResult", "BrfTable", "ViewFractions", "EnergyBudget", "PatchResults", "RadiosityStatus", "PhotonResult",
     "Scene", "Tile", "load_scene_file", "build_scene", "read_obj", "write_obj", "write_ply", "write_scene_picture",

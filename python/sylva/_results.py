@@ -9,6 +9,7 @@ from north (+y) toward east (+x). Irradiance in W/m^2, flux in W, areas in m^2, 
 from __future__ import annotations
 
 import datetime
+import os
 from dataclasses import dataclass, field, fields
 from typing import Optional
 
@@ -37,7 +38,7 @@ def _xarray():
     return xarray
 
 
-# The metadata of brf.nc (src/sylva/experiment/netcdf_output.cpp writes the same; python/tests/test_netcdf.py
+# The metadata of brf.nc (src/sylva/experiment/output/netcdf_output.cpp writes the same; python/tests/test_netcdf.py
 # holds the two equal). `coordinates` goes to a variable's encoding, where xarray.open_dataset puts it.
 _BRF_COORDINATES = "band wavelength vza vaa"
 _BAND_COORDINATES = "band wavelength"
@@ -346,6 +347,15 @@ class RunResult:
         not installed."""
         return _run_dataset(self.experiment, self.brf, self.energy, "photon" if self.solver == "photon" else "radiosity")
 
+    def write(self, out, force: bool = False, outputs=None) -> list:
+        """Writes the run's folder, as `sylva run` does, from these results (nothing is solved again):
+        the files of `outputs` (names as the experiment's `outputs:`; None: its own choice) and run.json.
+        An existing, non-empty folder needs force=True (else InputError). Returns the paths written,
+        which `files` then holds."""
+        names = None if outputs is None else ([outputs] if isinstance(outputs, str) else [str(n) for n in outputs])
+        self.files = list(_sylva._write_run(self._run, os.fspath(out), force, names))
+        return self.files
+
     def __repr__(self) -> str:
         return (f"<sylva.RunResult '{self.experiment.name}': {self.solver}, {len(self.brf.band)} bands x "
                 f"{len(self.brf.vza_deg)} views, {self.seconds_total:.2f} s>")
@@ -387,3 +397,54 @@ class GomsTable:
     kg: np.ndarray
     kz: np.ndarray
     brf: np.ndarray
+
+
+def _coordinate(values: list):
+    """A swept key's values as numbers when they all are, else as text."""
+    try:
+        return np.asarray([float(v) for v in values])
+    except ValueError:
+        return np.asarray(values, dtype=object)
+
+
+class SweepResult:
+    """The combinations of a sweep solved in memory (sylva.run_sweep without a folder).
+
+    axes: (key, values) per swept key, in the file's order (values as the file lists them); runs: one
+    RunResult per combination, the last key varying fastest; scenes_built, solvers_made: what the sweep
+    built (the rest it reused); seconds_total. to_xarray(): one Dataset with a dimension per swept key
+    (its coordinate the values, as numbers when they all are) before band, view and component."""
+
+    def __init__(self, d: dict):
+        self.axes = [(k, list(v)) for k, v in d["axes"]]
+        self.runs = [RunResult(run, None) for _, run in d["runs"]]
+        self.values = [list(v) for v, _ in d["runs"]]
+        self.scenes_built = d["scenes_built"]
+        self.solvers_made = d["solvers_made"]
+        self.seconds_total = d["seconds_total"]
+
+    def to_xarray(self):
+        xr = _xarray()
+        keys = [k for k, _ in self.axes]
+        sets = [r.to_xarray() for r in self.runs]
+        for ds in sets:
+            for a in ("experiment_text", "history", "sun_zenith_deg", "sun_azimuth_deg", "diffuse_fraction", "seed"):
+                ds.attrs.pop(a, None)
+
+        def nested(level: int, first: int):
+            if level == len(keys):
+                return sets[first]
+            stride = int(np.prod([len(v) for _, v in self.axes[level + 1:]], dtype=int))
+            return [nested(level + 1, first + i * stride) for i in range(len(self.axes[level][1]))]
+
+        ds = xr.combine_nested(nested(0, 0), concat_dim=keys, data_vars="all", coords="different",
+                               compat="equals", join="outer", combine_attrs="drop_conflicts")
+        ds = ds.transpose(*keys, ...)
+        for key, values in self.axes:
+            ds = ds.assign_coords({key: (key, _coordinate(values), {"long_name": f"swept key {key}"})})
+        ds.attrs["sweep"] = ", ".join(keys)
+        return ds
+
+    def __repr__(self) -> str:
+        shape = " x ".join(f"{k} ({len(v)})" for k, v in self.axes)
+        return f"<sylva.SweepResult {shape}: {len(self.runs)} runs, {self.scenes_built} scenes built>"

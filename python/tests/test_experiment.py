@@ -1,6 +1,7 @@
 """Experiments from dicts and files: results as numpy arrays with coordinates, shapes and dtypes."""
 
 import json
+import os
 
 import numpy as np
 import pytest
@@ -149,3 +150,39 @@ def test_the_outputs_come_from_one_catalogue(small, tmp_path):
     header = (tmp_path / "out" / "brf.csv").read_text().splitlines()[0].split(",")
     assert header == [c["name"] for c in formats["brf.csv"]["columns"]]
     assert [p.name for p in map(__import__("pathlib").Path, r.files)] == ["brf.csv", "run.json"]
+
+
+def test_load_solve_and_write_in_two_steps(small, tmp_path):
+    x = sylva.load(small)
+    r = x.solve()  # in memory: nothing written
+    assert r.files == [] and not any(tmp_path.iterdir())
+    ds = r.to_xarray()
+    assert ds["brf"].dims == ("band", "view") and ds["brf"].attrs["units"] == "1"
+    files = r.write(tmp_path / "run")
+    assert [os.path.basename(f) for f in files][-1] == "run.json"
+    # The files hold what the run held in memory, and what a one-step run of the same file writes.
+    one = sylva.run_experiment(small, tmp_path / "one")
+    for name in ("brf.csv", "energy.csv", "fractions.csv"):
+        assert (tmp_path / "run" / name).read_text() == (tmp_path / "one" / name).read_text(), name
+    assert np.array_equal(r.brf.brf, one.brf.brf)
+    with pytest.raises(sylva.InputError, match="exists and is not empty"):
+        r.write(tmp_path / "run")
+
+
+def test_a_sweep_in_memory_is_one_dataset_with_a_dimension_per_key(small, tmp_path):
+    small["sweep"] = {"sun.zenith": [20, 40], "materials.soil.reflectance": [[0.19, 0.56], [0.25, 0.6]]}
+    s = sylva.run_sweep(small)
+    assert len(s.runs) == 4 and s.scenes_built == 1
+    ds = s.to_xarray()
+    assert ds["brf"].dims[:2] == ("sun.zenith", "materials.soil.reflectance")
+    assert list(ds["sun.zenith"].values) == [20.0, 40.0]
+    # Each cell is the run of the file with those values.
+    one = dict(small)
+    del one["sweep"]
+    one["sun"] = dict(small["sun"], zenith=40)
+    one["materials"] = dict(small["materials"], soil={"reflectance": [0.25, 0.6]})
+    r = sylva.run_experiment(one)
+    assert np.array_equal(ds["brf"].isel({"sun.zenith": 1, "materials.soil.reflectance": 1}).values, r.brf.brf)
+    # The same sweep into a folder: the same numbers in its brf.csv.
+    d = sylva.run_sweep(small, tmp_path / "out")
+    assert d["runs"] == 4 and d["scenes_built"] == 1

@@ -14,7 +14,7 @@
 #include <sylva/core/sampling.hpp>
 #include <sylva/crowns/crown.hpp>
 #include <sylva/crowns/porous_caster.hpp>
-#include <sylva/experiment/crowns_file.hpp>
+#include <sylva/experiment/assembly/crowns_file.hpp>
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/photon/compare.hpp>
 #include <sylva/photon/tracer.hpp>

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/run/run.hpp>
 #include <sylva/photon/tracer.hpp>
 #include <sylva/radiative/sun_check.hpp>
 #include <sylva/radiosity/solver.hpp>

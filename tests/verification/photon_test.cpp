@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <sylva/core/angles.hpp>
 #include <sylva/core/parallel.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/run/run.hpp>
 #include <sylva/photon/compare.hpp>
 #include <sylva/photon/tracer.hpp>
 #include <sylva/scene/ground.hpp>

@@ -1,18 +1,27 @@
+# The experiment layer (experiment.hpp): spec/ what a file says, assembly/ the world built from it, run/
+# solving, sensing and sweeps, output/ the files of a run folder.
 add_library(sylva_experiment
-  scene_file.cpp
-  crowns_file.cpp
-  placement_input.cpp
   experiment.cpp
-  option_tables.cpp
-  spectra_input.cpp
-  plot.cpp
-  run.cpp
-  netcdf_output.cpp
-  compare.cpp
-  estimate.cpp
-  sweep.cpp
-  structure_report.cpp
-  outputs.cpp
+  spec/spec.cpp
+  spec/settings.cpp
+  spec/option_tables.cpp
+  spec/spectra_input.cpp
+  spec/outputs.cpp
+  assembly/world.cpp
+  assembly/scene_file.cpp
+  assembly/crowns_file.cpp
+  assembly/placement_input.cpp
+  assembly/structure_report.cpp
+  run/run.cpp
+  run/sweep.cpp
+  run/estimate.cpp
+  run/compare.cpp
+  output/netcdf_output.cpp
+  output/plot.cpp
+  output/plots.cpp
+  output/run_record.cpp
+  output/tables.cpp
+  output/writers.cpp
 )
 target_link_libraries(sylva_experiment PUBLIC sylva::scene sylva::radiosity sylva::sensors sylva::photon sylva::plants sylva::crowns sylva::input sylva::formats
                       PRIVATE PkgConfig::CAIRO PkgConfig::NETCDF nlohmann_json::nlohmann_json sylva_warnings)

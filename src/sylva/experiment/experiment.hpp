@@ -1,5 +1,8 @@
 #pragma once
-// An experiment file: scene, sources, sensor and bands, read strictly (docs/experiment.md lists every key).
+// An experiment: its settings and its world, built from a specification (spec/spec.hpp) by build(). The
+// experiment layer's folders: spec/ (what a file says: the specification, settings, option tables, spectra,
+// the outputs chosen), assembly/ (the world built from it: scenes, plants, crowns, materials, elements),
+// run/ (solving and sensing, sweeps, estimates, comparisons) and output/ (the files of a run folder).
 
 #include <cstdint>
 #include <filesystem>
@@ -10,8 +13,9 @@
 #include <vector>
 
 #include <sylva/core/spectral.hpp>
-#include <sylva/experiment/outputs.hpp>
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/spec/outputs.hpp>
+#include <sylva/experiment/spec/spec.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 #include <sylva/input/yaml_input.hpp>
 #include <sylva/photon/tracer.hpp>
 #include <sylva/radiative/radiative_scene.hpp>
@@ -77,22 +81,6 @@ struct Experiment {
   // up), from streams of its own; replicate 0 of one is the options as read. The sensor is not split: it
   // takes the BRF once, over the replicates' mean (experiment/run.hpp).
   RadiosityOptions radiosity_replicate(int r) const;
-};
-
-// An experiment as its file (or a dict) gives it, before anything is built or checked: the YAML tree,
-// each value with its source location, and the text it came from (pbrt-v4's parsed scene description).
-// build() reads and checks it and assembles the world; a sweep varies it (experiment/sweep.hpp).
-struct ExperimentSpec {
-  YAML::Node root;
-  std::string text;  // the file's text, kept in run.json
-  std::string file;  // names it in messages and anchors relative paths ("exp.yaml", "<dict>")
-  std::filesystem::path path;  // the file read, if any
-
-  // InputError with the parser's line and column on a syntax error; IoError when the file cannot be read.
-  static ExperimentSpec parse(const std::string& text, const std::string& file);
-  static ExperimentSpec load(const std::filesystem::path& file);
-  bool is_sweep() const;    // whether it has a `sweep:` section
-  std::string name() const;  // the file's stem, or empty
 };
 
 // What consecutive builds may reuse (a sweep's combinations): the last world's geometry with its caster,

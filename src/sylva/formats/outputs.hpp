@@ -1,7 +1,7 @@
 #pragma once
 // The files of a run folder, as data: each file's name (or name pattern), the `outputs:` name that selects
-// it, what it holds and, for tables, every column with its unit. The writers (experiment/run.cpp), the
-// choice of outputs (experiment/outputs.hpp), the report's reader (report/run_folder.cpp), Python and
+// it, what it holds and, for tables, every column with its unit. The writers (experiment/output/writers.cpp), the
+// choice of outputs (experiment/spec/outputs.hpp), the report's reader (report/run_folder.cpp), Python and
 // docs/formats.md (a test compares) all take their names and columns from here.
 
 #include <span>

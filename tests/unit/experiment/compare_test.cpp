@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/compare.hpp>
+#include <sylva/experiment/run/compare.hpp>
 
 using namespace sylva;
 

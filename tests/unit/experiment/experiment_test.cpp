@@ -6,8 +6,9 @@
 
 #include <sylva/core/error.hpp>
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/run.hpp>
-#include <sylva/experiment/sweep.hpp>
+#include <sylva/experiment/output/writers.hpp>
+#include <sylva/experiment/run/run.hpp>
+#include <sylva/experiment/run/sweep.hpp>
 
 #include <fmt/format.h>
 

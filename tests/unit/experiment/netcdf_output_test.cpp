@@ -13,8 +13,9 @@
 #include <fmt/format.h>
 
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/netcdf_output.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/output/netcdf_output.hpp>
+#include <sylva/experiment/output/writers.hpp>
+#include <sylva/experiment/run/run.hpp>
 
 #include "support/experiments.hpp"
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/option_tables.hpp>
+#include <sylva/experiment/spec/option_tables.hpp>
 #include <sylva/photon/tracer.hpp>
 #include <sylva/radiosity/solver.hpp>
 #include <sylva/sensors/brf.hpp>

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/outputs.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/spec/outputs.hpp>
+#include <sylva/experiment/run/run.hpp>
 #include <sylva/formats/outputs.hpp>
 
 #include "support/experiments.hpp"

@@ -14,7 +14,7 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/rng.hpp>
 #include <sylva/core/sampling.hpp>
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 #include <sylva/plants/plant_model.hpp>
 #include <sylva/plants/structure.hpp>
 #include <sylva/raycast/ray_caster.hpp>

@@ -16,8 +16,8 @@
 #include <fmt/format.h>
 
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/outputs.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/spec/outputs.hpp>
+#include <sylva/experiment/run/run.hpp>
 #include <sylva/scene/mesh_io.hpp>
 
 #include "support/fixtures.hpp"

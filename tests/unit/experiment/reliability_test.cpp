@@ -15,9 +15,10 @@
 #include <sylva/core/error.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/resources.hpp>
-#include <sylva/experiment/estimate.hpp>
+#include <sylva/experiment/run/estimate.hpp>
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/output/writers.hpp>
+#include <sylva/experiment/run/run.hpp>
 
 #include "support/experiments.hpp"
 

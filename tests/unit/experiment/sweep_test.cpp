@@ -9,8 +9,8 @@
 
 #include <sylva/core/error.hpp>
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/run.hpp>
-#include <sylva/experiment/sweep.hpp>
+#include <sylva/experiment/run/run.hpp>
+#include <sylva/experiment/run/sweep.hpp>
 
 #include "support/experiments.hpp"
 
@@ -207,4 +207,22 @@ TEST(Sweep, ASweepFileIsNotRunAsOneExperiment) {
             "a single run would run its base values only");
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
+}
+
+// In memory: the same numbers as separate runs, nothing written, and the specification left as it was.
+TEST(Sweep, SolvedInMemoryLeavesItsSpecificationWhole) {
+  const ExperimentSpec spec = ExperimentSpec::parse(small + "sweep:\n  sun.zenith: [20, 40]\n", "x.yaml");
+  SweepResult counts;
+  const std::vector<SweepRun> runs = solve_sweep(spec, &counts);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(counts.scenes_built, 1u);
+  EXPECT_TRUE(spec.is_sweep());
+  EXPECT_EQ(read_sweep(spec).size(), 1u);
+  EXPECT_EQ(runs[1].values, std::vector<std::string>{"40"});
+  const Experiment single = parse_experiment(replace_once(small, "zenith: 30", "zenith: 40"), "x.yaml");
+  const RunResult alone = solve_experiment(single);
+  ASSERT_EQ(alone.primary().brf.size(), runs[1].result.primary().brf.size());
+  for (std::size_t v = 0; v < alone.primary().brf.size(); ++v)
+    for (std::size_t b = 0; b < 2; ++b)
+      EXPECT_EQ(alone.primary().brf[v].bands[b].brf, runs[1].result.primary().brf[v].bands[b].brf) << v << " " << b;
 }

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 #include <sylva/input/yaml_input.hpp>
 
 using namespace sylva;

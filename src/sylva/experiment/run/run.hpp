@@ -1,7 +1,7 @@
 #pragma once
-// Running an experiment: scene -> solver(s) -> BRF -> tables, plots and pictures.
+// Running an experiment: scene -> solver(s) -> BRF -> the files of its folder (output/writers.hpp).
 //
-// Output folder (docs/experiment.md): brf.csv, brf.nc (experiment/netcdf_output.hpp), fractions.csv,
+// Output folder (docs/experiment.md): brf.csv, brf.nc (experiment/output/netcdf_output.hpp), fractions.csv,
 // energy.csv, patches.csv, scene.ply (with per-patch results), brf.png and brf.svg, image_<n>_<band>.png,
 // and run.json (inputs, version, seed, timings, ray counts). Every file is written whole or not at all.
 // With `solver: photon` the BRF, energy and per-patch files come from photon tracing instead (no
@@ -57,27 +57,14 @@ std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& experiment);
 SolverRun solve_and_sense(Solver& solver, const Experiment& experiment, const RadiativeScene& scene);
 
 // Throws InputError if the folder exists and is not empty without `force`, LimitError before anything
-// is done if the run's memory estimate (experiment/estimate.hpp) exceeds the limit, and Cancelled when
+// is done if the run's memory estimate (experiment/run/estimate.hpp) exceeds the limit, and Cancelled when
 // interrupted (core/cancel.hpp): files written before then are complete, none is half-written.
 RunResult run_experiment(const Experiment& experiment, const RunOptions& options);
 
-// The names of the files run_experiment writes in its folder, in the order it writes them: those of its
-// output choice (`outputs:`, experiment/outputs.hpp), and run.json.
-std::vector<std::string> planned_outputs(const Experiment& experiment, const RunOptions& options = {});
-
-// The BRF table of a run: band,wavelength_nm,vza_deg,vaa_deg,brf,stderr,single_leaf,single_soil,multiple
-// (single_leaf holds the single scattering of everything that is not ground: leaves, bark, crown facets;
-// multiple holds sky light scattered once too: radiative/brf_view.hpp). A sweep starts the header and every
-// row with its swept keys and values (`prefix`, ending in a comma).
-std::string brf_csv_header(const std::string& prefix = "");
-std::string brf_csv_rows(const BandSet& bands, const std::vector<BrfView>& brf, const std::string& prefix = "");
-void write_brf_csv(const Experiment& x, const std::vector<BrfView>& brf, const std::filesystem::path& path);
-
-// The energy table of a run: band,wavelength_nm,incident_w,nominal_incident_w,albedo,absorbed_<component>...,
-// lost,unconverged,closure, and with a Monte Carlo budget albedo_stderr and absorbed_<component>_stderr.
-// A sweep starts the header and every row with its swept keys and values (`prefix`, ending in a comma).
-std::string energy_csv(const BandSet& bands, const EnergyBudget& energy);
-std::string energy_csv_header(const EnergyBudget& energy, const std::string& prefix = "");
-std::string energy_csv_rows(const BandSet& bands, const EnergyBudget& energy, const std::string& prefix = "");
+// The same, in two steps: solve_experiment() solves and senses and writes nothing (Python's solve());
+// write_run() then writes the folder from its result (refusing a non-empty one without `force`), recording
+// the files in result.files. Over several ranks both are called by every rank; rank 0 writes.
+RunResult solve_experiment(const Experiment& experiment);
+void write_run(const Experiment& experiment, RunResult& result, const RunOptions& options);
 
 }  // namespace sylva

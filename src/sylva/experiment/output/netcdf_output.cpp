@@ -1,4 +1,4 @@
-#include <sylva/experiment/netcdf_output.hpp>
+#include <sylva/experiment/output/netcdf_output.hpp>
 
 #include <netcdf.h>
 

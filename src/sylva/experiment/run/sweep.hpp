@@ -14,10 +14,11 @@
 // alone writes the folder: the same tables as one process's.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/run/run.hpp>
 
 namespace sylva {
 
@@ -28,6 +29,7 @@ struct SweepAxis {
 
 // The axes of the file's sweep section (empty if it has none); InputError on a bad entry.
 std::vector<SweepAxis> read_sweep(const std::filesystem::path& file);
+std::vector<SweepAxis> read_sweep(const ExperimentSpec& spec);
 
 struct SweepResult {
   // Scenes built and primary solvers made (each builds its own form factors): summed over the ranks.
@@ -38,5 +40,19 @@ struct SweepResult {
 
 // Collective over the active ranks; rank 0's result lists the files written (the others' none).
 SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& options);
+SweepResult run_sweep(const ExperimentSpec& spec, const RunOptions& options);
+
+// One combination of a sweep solved in memory: its values (as the axes list them, in axis order), the
+// experiment it built and its run (the primary solver's, as a sweep runs no second one).
+struct SweepRun {
+  std::vector<std::string> values;
+  std::shared_ptr<Experiment> experiment;
+  RunResult result;
+};
+
+// Every combination in this process, in order (the last axis fastest), nothing written; the same reuse and
+// the same numbers as run_sweep. `counts`, if given, gets the runs, scenes built, solvers made and seconds.
+// InputError for a specification without a sweep section.
+std::vector<SweepRun> solve_sweep(const ExperimentSpec& spec, SweepResult* counts = nullptr);
 
 }  // namespace sylva

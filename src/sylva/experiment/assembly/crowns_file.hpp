@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <sylva/crowns/crown.hpp>
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 #include <sylva/input/yaml_input.hpp>
 #include <sylva/radiative/illumination.hpp>
 #include <sylva/scene/optics.hpp>

@@ -1,4 +1,4 @@
-#include <sylva/experiment/placement_input.hpp>
+#include <sylva/experiment/assembly/placement_input.hpp>
 
 #include <cmath>
 

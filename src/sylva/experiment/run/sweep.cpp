@@ -1,4 +1,6 @@
-#include <sylva/experiment/sweep.hpp>
+#include <sylva/experiment/run/sweep.hpp>
+
+#include <sylva/experiment/output/tables.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -13,7 +15,7 @@
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/core/distributed.hpp>
 #include <sylva/core/resources.hpp>
-#include <sylva/experiment/estimate.hpp>
+#include <sylva/experiment/run/estimate.hpp>
 #include <sylva/version_info.hpp>
 
 namespace sylva {
@@ -21,8 +23,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// An experiment file's text; the YAML tree of it takes many times the text.
-std::string read_text(const std::filesystem::path& file) { return read_text_file(file, 16.0); }
 
 // One step of a swept key path: `plants` or `plants[0]` (a key, then an entry of the list it holds).
 struct KeyStep {
@@ -91,9 +91,15 @@ std::vector<SweepAxis> axes_of(YamlMap& top) {
     if (key.empty() || key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos || key.rfind("sweep", 0) == 0)
       sweep.fail(key, "is not a key path such as sun.zenith");
     if (v.IsSequence()) {
+      // A value may itself be a list or a mapping (a reflectance per band): it is kept as YAML flow text.
       for (const auto& item : v) {
-        if (!item.IsScalar()) sweep.fail(key, "a swept list holds plain values");
-        axis.values.push_back(item.Scalar());
+        if (item.IsScalar()) {
+          axis.values.push_back(item.Scalar());
+          continue;
+        }
+        YAML::Emitter flow;
+        flow << YAML::Flow << item;
+        axis.values.emplace_back(flow.c_str());
       }
       sweep.mark_read(key);
     } else if (v.IsMap()) {
@@ -152,9 +158,19 @@ std::vector<std::size_t> combination(const std::vector<SweepAxis>& axes, std::si
   return at;
 }
 
+// The swept values that start a combination's rows, a value with a comma or a quote quoted (RFC 4180).
 std::string csv_prefix(const std::vector<SweepAxis>& axes, const std::vector<std::size_t>& at) {
   std::string s;
-  for (std::size_t a = 0; a < axes.size(); ++a) s += axes[a].values[at[a]] + ",";
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const std::string& v = axes[a].values[at[a]];
+    if (v.find_first_of(",\"") == std::string::npos) {
+      s += v + ",";
+      continue;
+    }
+    std::string quoted = "\"";
+    for (char c : v) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    s += quoted + "\",";
+  }
   return s;
 }
 
@@ -189,32 +205,47 @@ struct SweepPart {
   }
 };
 
-// Runs combinations [begin, end) of the sweep in `top` (the file's tree, whose text is `text`), on this
-// rank alone. Consecutive combinations reuse what they share (see sweep.hpp).
-SweepPart run_combinations(const ExperimentSpec& base, const std::vector<SweepAxis>& axes, std::size_t begin,
-                           std::size_t end) {
+// The specification of combination `at`: the base without its sweep section, each key set to its value.
+ExperimentSpec combination_spec(const ExperimentSpec& base, const std::vector<SweepAxis>& axes, const std::vector<std::size_t>& at) {
+  ExperimentSpec spec = base;
+  // reset() binds this copy's handle to a clone: assigning to a YAML::Node would write into the base's tree.
+  spec.root.reset(YAML::Clone(base.root));
+  spec.root.remove("sweep");
+  for (std::size_t a = 0; a < axes.size(); ++a) set_path(spec.root, axes[a].key, axes[a].values[at[a]]);
+  return spec;
+}
+
+// Runs combinations [begin, end) of a sweep on this rank alone, consecutive ones reusing what they share
+// (sweep.hpp): the world while building it would read the same values (BuildCache), the primary solver
+// with its geometry-only work while its options are the same. `done(at, experiment, run)` takes each.
+template <typename Done>
+void for_each_combination(const ExperimentSpec& base, const std::vector<SweepAxis>& axes, std::size_t begin, std::size_t end,
+                          BuildCache& worlds, std::size_t& solvers_made, Done&& done) {
   const LocalRanks local;  // a combination's solver and sensor do not split again
-  SweepPart part;
-  // The world and the primary solver (with its geometry-only work), kept while what they are built from
-  // is unchanged: the values building the scene read (BuildCache), and the solver's options.
-  BuildCache worlds;
   std::unique_ptr<Solver> solver;
   std::optional<SolverInputs> solver_inputs;
   for (std::size_t i = begin; i < end; ++i) {
     const std::vector<std::size_t> at = combination(axes, i);
-    ExperimentSpec spec = base;
-    spec.root = YAML::Clone(base.root);
-    spec.root.remove("sweep");
-    for (std::size_t a = 0; a < axes.size(); ++a) set_path(spec.root, axes[a].key, axes[a].values[at[a]]);
-    Experiment x = build(spec, &worlds);
+    Experiment x = build(combination_spec(base, axes, at), &worlds);
     x.radiosity.keep_form_factors = true;  // the next combination may solve the same geometry
     if (!solver || !(SolverInputs(x) == *solver_inputs)) {
       solver = std::move(make_solvers(x).front());
       solver_inputs.emplace(x);
-      ++part.solvers_made;
+      ++solvers_made;
     }
     check_run_memory(x);  // each combination's estimate, before its work
-    const SolverRun r = solve_and_sense(*solver, x, x.world);
+    SolverRun r = solve_and_sense(*solver, x, x.world);
+    done(at, std::move(x), std::move(r));
+  }
+}
+
+// The tables' rows and run.json's entries of combinations [begin, end), run on this rank.
+SweepPart run_combinations(const ExperimentSpec& base, const std::vector<SweepAxis>& axes, std::size_t begin,
+                           std::size_t end) {
+  SweepPart part;
+  BuildCache worlds;
+  for_each_combination(base, axes, begin, end, worlds, part.solvers_made,
+                       [&](const std::vector<std::size_t>& at, const Experiment& x, const SolverRun& r) {
     const std::string prefix = csv_prefix(axes, at);
     part.brf_rows += brf_csv_rows(x.bands, r.brf, prefix);
     const EnergyBudget& e = r.solution.energy;
@@ -232,21 +263,49 @@ SweepPart run_combinations(const ExperimentSpec& base, const std::vector<SweepAx
     }
     run["scene"] = worlds.scenes_built();
     part.runs.push_back(run);
-  }
+  });
   part.scenes_built = worlds.scenes_built();
   return part;
 }
 
 }  // namespace
 
-std::vector<SweepAxis> read_sweep(const std::filesystem::path& file) {
-  YamlMap top = YamlMap::load_string(read_text(file), file.string());
+std::vector<SweepAxis> read_sweep(const std::filesystem::path& file) { return read_sweep(ExperimentSpec::load(file)); }
+
+std::vector<SweepAxis> read_sweep(const ExperimentSpec& spec) {
+  YamlMap top = YamlMap::from_node(spec.root, spec.file);
   return axes_of(top);
 }
 
-SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) {
+std::vector<SweepRun> solve_sweep(const ExperimentSpec& spec, SweepResult* counts) {
   const auto t0 = Clock::now();
-  const ExperimentSpec spec = ExperimentSpec::load(file);
+  const std::vector<SweepAxis> axes = read_sweep(spec);
+  if (axes.empty()) throw InputError(fmt::format("{}: has no sweep section", spec.file));
+  std::vector<SweepRun> out;
+  BuildCache worlds;
+  std::size_t solvers = 0;
+  for_each_combination(spec, axes, 0, combinations(axes), worlds, solvers,
+                       [&](const std::vector<std::size_t>& at, Experiment&& x, SolverRun&& r) {
+                         SweepRun run;
+                         for (std::size_t a = 0; a < axes.size(); ++a) run.values.push_back(axes[a].values[at[a]]);
+                         run.experiment = std::make_shared<Experiment>(std::move(x));
+                         run.result.runs.push_back(std::move(r));
+                         out.push_back(std::move(run));
+                       });
+  if (counts) {
+    counts->runs = out.size();
+    counts->scenes_built = worlds.scenes_built();
+    counts->solvers_made = solvers;
+    counts->seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  return out;
+}
+
+SweepResult run_sweep(const std::filesystem::path& file, const RunOptions& o) { return run_sweep(ExperimentSpec::load(file), o); }
+
+SweepResult run_sweep(const ExperimentSpec& spec, const RunOptions& o) {
+  const auto t0 = Clock::now();
+  const std::filesystem::path file = spec.path.empty() ? std::filesystem::path(spec.file) : spec.path;
   const std::string& text = spec.text;
   YamlMap top = YamlMap::from_node(spec.root, spec.file);
   const std::vector<SweepAxis> axes = axes_of(top);

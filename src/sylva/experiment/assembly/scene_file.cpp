@@ -1,4 +1,4 @@
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 
 #include <cmath>
 #include <numeric>
@@ -9,9 +9,9 @@
 
 #include <sylva/core/angles.hpp>
 #include <sylva/core/rng.hpp>
-#include <sylva/experiment/crowns_file.hpp>
+#include <sylva/experiment/assembly/crowns_file.hpp>
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/placement_input.hpp>
+#include <sylva/experiment/assembly/placement_input.hpp>
 #include <sylva/plants/placement.hpp>
 #include <sylva/plants/structure.hpp>
 #include <sylva/scene/leaf_cloud.hpp>

@@ -1,4 +1,4 @@
-#include <sylva/experiment/compare.hpp>
+#include <sylva/experiment/run/compare.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include <sylva/core/atomic_file.hpp>
 #include <sylva/core/error.hpp>
-#include <sylva/experiment/plot.hpp>
+#include <sylva/experiment/output/plot.hpp>
 
 namespace sylva {
 namespace {

@@ -1,9 +1,9 @@
-#include <sylva/experiment/crowns_file.hpp>
+#include <sylva/experiment/assembly/crowns_file.hpp>
 
 #include <fmt/format.h>
 
 #include <sylva/crowns/paper_scheme.hpp>
-#include <sylva/experiment/placement_input.hpp>
+#include <sylva/experiment/assembly/placement_input.hpp>
 #include <sylva/plants/placement.hpp>
 #include <sylva/plants/to_crowns.hpp>
 

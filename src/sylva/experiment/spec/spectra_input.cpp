@@ -1,4 +1,4 @@
-#include <sylva/experiment/spectra_input.hpp>
+#include <sylva/experiment/spec/spectra_input.hpp>
 
 #include <cerrno>
 #include <cmath>

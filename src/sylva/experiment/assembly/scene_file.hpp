@@ -27,7 +27,7 @@ struct SceneReport {
     std::string lad;  // imposed LAD, or empty
   };
   std::vector<Kind> kinds;  // plants: and understory: entries, in file order
-  std::shared_ptr<const CrownSet> crowns;  // simplified trees of `crowns:` entries (experiment/crowns_file.hpp)
+  std::shared_ptr<const CrownSet> crowns;  // simplified trees of `crowns:` entries (experiment/assembly/crowns_file.hpp)
   // Where the faces of imported components start ("tree.obj:12"), for messages about them.
   std::vector<std::pair<std::string, std::string>> component_origins;
 };

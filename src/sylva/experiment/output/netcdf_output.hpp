@@ -13,7 +13,7 @@
 #include <filesystem>
 
 #include <sylva/experiment/experiment.hpp>
-#include <sylva/experiment/run.hpp>
+#include <sylva/experiment/run/run.hpp>
 
 namespace sylva {
 

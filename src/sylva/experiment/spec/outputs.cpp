@@ -1,4 +1,4 @@
-#include <sylva/experiment/outputs.hpp>
+#include <sylva/experiment/spec/outputs.hpp>
 
 #include <algorithm>
 #include <array>

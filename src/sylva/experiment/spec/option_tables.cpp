@@ -1,4 +1,4 @@
-#include <sylva/experiment/option_tables.hpp>
+#include <sylva/experiment/spec/option_tables.hpp>
 
 #include <fmt/format.h>
 

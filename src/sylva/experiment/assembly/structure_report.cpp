@@ -1,4 +1,4 @@
-#include <sylva/experiment/structure_report.hpp>
+#include <sylva/experiment/assembly/structure_report.hpp>
 
 #include <nlohmann/json.hpp>
 

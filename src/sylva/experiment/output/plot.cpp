@@ -1,4 +1,4 @@
-#include <sylva/experiment/plot.hpp>
+#include <sylva/experiment/output/plot.hpp>
 
 #include <cairo-svg.h>
 #include <cairo.h>

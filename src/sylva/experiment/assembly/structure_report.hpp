@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include <sylva/experiment/scene_file.hpp>
+#include <sylva/experiment/assembly/scene_file.hpp>
 
 namespace sylva {
 

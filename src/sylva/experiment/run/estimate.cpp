@@ -1,4 +1,4 @@
-#include <sylva/experiment/estimate.hpp>
+#include <sylva/experiment/run/estimate.hpp>
 
 #include <algorithm>
 #include <iterator>

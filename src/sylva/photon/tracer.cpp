@@ -485,4 +485,11 @@ RadiativeSolution trace_photons(const RadiativeScene& scene, std::span<const Vie
   return sol;
 }
 
+std::uint64_t estimate_photon_bytes(const RadiativeScene& scene, std::size_t views, const PhotonOptions& o) {
+  const std::uint64_t sides = 2 * scene.geometry().patch_count(), bands = scene.bands().size();
+  const std::uint64_t components = scene.geometry().components().size();
+  return o.batches() * (4 * std::uint64_t(views) + 2 * components + 4) * bands * sizeof(double) +
+         sides * bands * sizeof(std::int64_t) + sides * sizeof(std::int64_t) + 4 * sides * bands * sizeof(double);
+}
+
 }  // namespace sylva

@@ -71,6 +71,11 @@ std::span<const Option<PhotonOptions>> photon_options();
 RadiativeSolution trace_photons(const RadiativeScene& scene, std::span<const ViewDirection> views,
                                 const PhotonOptions& options);
 
+// The bytes the tracer will hold beside the scene for `views` views (the run's memory estimate): per-batch
+// tallies of every view and component, per band, for the standard errors; fixed-point accumulators per patch
+// side and band; the solution's per-side arrays.
+std::uint64_t estimate_photon_bytes(const RadiativeScene& scene, std::size_t views, const PhotonOptions& options);
+
 class PhotonTracer final : public Solver {
  public:
   explicit PhotonTracer(PhotonOptions options);  // throws InputError for invalid options

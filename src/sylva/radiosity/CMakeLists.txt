@@ -1,5 +1,6 @@
 add_library(sylva_radiosity
   form_factors.cpp
+  memory.cpp
   partition.cpp
   sunlit.cpp
   setup.cpp

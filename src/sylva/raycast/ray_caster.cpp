@@ -273,4 +273,26 @@ std::unique_ptr<RayCaster> make_ray_caster(const Scene& scene, const RayCasterOp
   return std::make_unique<PeriodicRayCaster>(scene, options);
 }
 
+namespace {
+// Embree's structures per primitive it stores (its BVH nodes and its copy of the primitive), from Embree's own
+// memory count (run.json memory.ray_caster_bytes; docs/performance.md, "Where a patch's bytes go"): 92.5 bytes a
+// triangle on the 27 m stand, about 64 a disc of the HET04-sized clouds; an instance's node and transform.
+constexpr std::uint64_t bvh_bytes_per_triangle = 96, bvh_bytes_per_disc = 64, bvh_bytes_per_instance = 512;
+// Embree's bytes for the scene: an instanced leaf cloud stores its leaves once, and one instance per crown;
+// a repeated group of patches its prototype's triangles once (the scene stores no others), one instance a copy.
+}  // namespace
+
+std::uint64_t estimate_caster_bytes(const Scene& s) {
+  std::uint64_t discs = s.discs().size(), instances = s.copies().size();
+  const std::vector<std::uint8_t> instanced = s.instanced_clouds();
+  for (std::size_t c = 0; c < instanced.size(); ++c)
+    if (instanced[c]) {
+      const Scene::DiscCloud& cl = s.disc_clouds()[c];
+      discs -= std::uint64_t(cl.leaves) * (cl.origins.size() - 1);
+      instances += cl.origins.size();
+    }
+  return s.triangles().size() * bvh_bytes_per_triangle + discs * bvh_bytes_per_disc + instances * bvh_bytes_per_instance;
+}
+
+
 }  // namespace sylva

@@ -25,6 +25,10 @@ struct RayCasterOptions {
   std::uint32_t max_wraps = 1000;  // walls a ray may cross before it is given up as lost
 };
 
+// The bytes Embree's structures will take for the scene, estimated before they are built (the run's memory
+// estimate): per primitive stored and per instance, from Embree's own counts (RayCaster::memory_bytes).
+std::uint64_t estimate_caster_bytes(const Scene& scene);
+
 class RayCaster {
  public:
   virtual ~RayCaster() = default;

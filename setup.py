@@ -48,11 +48,8 @@ class BuildWithCMake(build_py):
         target = Path(self.build_lib) / "sylva"
         if target.exists():
             shutil.rmtree(target)
+        # The module, the pure-Python files, the stubs (_sylva.pyi) and py.typed, as the build laid them out.
         shutil.copytree(package, target, ignore=shutil.ignore_patterns("__pycache__"))
-        stubs = ROOT / "python" / "sylva"
-        for f in stubs.glob("*.pyi"):
-            shutil.copy2(f, target / f.name)
-        (target / "py.typed").write_text("")
 
 
 class BinaryDistribution(Distribution):

@@ -340,6 +340,14 @@ void bind_experiment(py::module_& m) {
   m.def("output_names", [] { return sylva::output_names(); },
         "The names `outputs:` (and run_experiment's outputs=) accepts besides 'default' and 'all'.");
 
+  py::class_<ExperimentSpec>(m, "_Spec", "An experiment's specification, before it is built (sylva.load reads one).")
+      .def_readonly("file", &ExperimentSpec::file)
+      .def_readonly("text", &ExperimentSpec::text)
+      .def_property_readonly("is_sweep", &ExperimentSpec::is_sweep);
+  m.def("_load_spec", [](const std::filesystem::path& file) { return ExperimentSpec::load(file); }, py::arg("file"));
+  m.def(
+      "_parse_spec", [](py::handle source, const std::string& name) { return ExperimentSpec::parse(text_of(source), name); },
+      py::arg("source"), py::arg("name") = "<dict>");
   m.def(
       "_solve_experiment",
       [](ExperimentPtr x) {
@@ -381,14 +389,6 @@ void bind_experiment(py::module_& m) {
         return d;
       },
       py::arg("spec"), "Runs every combination of a sweep in memory (sylva.run_sweep without a folder).");
-  py::class_<ExperimentSpec>(m, "_Spec", "An experiment's specification, before it is built (sylva.load reads one).")
-      .def_readonly("file", &ExperimentSpec::file)
-      .def_readonly("text", &ExperimentSpec::text)
-      .def_property_readonly("is_sweep", &ExperimentSpec::is_sweep);
-  m.def("_load_spec", [](const std::filesystem::path& file) { return ExperimentSpec::load(file); }, py::arg("file"));
-  m.def(
-      "_parse_spec", [](py::handle source, const std::string& name) { return ExperimentSpec::parse(text_of(source), name); },
-      py::arg("source"), py::arg("name") = "<dict>");
   m.def(
       "_build",
       [](const ExperimentSpec& spec) {

@@ -6,6 +6,7 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/experiment/run/run.hpp>
+#include <sylva/experiment/run/solvers.hpp>
 #include <sylva/experiment/run/sweep.hpp>
 #include <sylva/formats/outputs.hpp>
 #include <sylva/version_info.hpp>
@@ -23,9 +24,7 @@ struct Run {
   RunResult result;
 };
 
-const char* solver_name(SolverKind k) {
-  return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
-}
+const char* solver_name(SolverKind k) { return solver_kind_name(k); }
 
 std::vector<std::string> band_names(const BandSet& bands) {
   std::vector<std::string> v;

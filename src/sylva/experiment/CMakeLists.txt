@@ -13,6 +13,7 @@ add_library(sylva_experiment
   assembly/placement_input.cpp
   assembly/structure_report.cpp
   run/run.cpp
+  run/solvers.cpp
   run/sweep.cpp
   run/estimate.cpp
   run/compare.cpp

@@ -8,14 +8,12 @@
 #include <sylva/core/parallel.hpp>
 #include <sylva/core/resources.hpp>
 #include <sylva/experiment/run/estimate.hpp>
+#include <sylva/experiment/run/solvers.hpp>
 #include <sylva/version_info.hpp>
 
 namespace sylva {
 namespace {
 
-const char* solver_kind_name(SolverKind k) {
-  return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
-}
 
 
 // The values of an options struct by key, as the file writes them: numbers, booleans, and names for

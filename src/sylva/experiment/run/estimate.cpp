@@ -8,8 +8,7 @@
 #include <sylva/core/distributed.hpp>
 #include <sylva/core/progress.hpp>
 #include <sylva/core/resources.hpp>
-#include <sylva/photon/tracer.hpp>
-#include <sylva/radiosity/memory.hpp>
+#include <sylva/experiment/run/solvers.hpp>
 #include <sylva/raycast/ray_caster.hpp>
 
 namespace sylva {
@@ -39,18 +38,8 @@ RunEstimate estimate_run(const Experiment& x, const OutputSelection& outputs) {
   e.scene_bytes = patches * sizeof(Patch) + s.triangles().size() * (sizeof(Triangle) + sizeof(Vec3f) + sizeof(float)) +
                   s.vertices().size() * sizeof(Vec3f) + s.discs().size() * sizeof(Disc) +
                   s.outlines().size() * sizeof(std::uint32_t) + s.copies().size() * sizeof(Scene::Copy) + estimate_caster_bytes(s);
-  if (x.solver != SolverKind::photon) {
-    const RadiosityMemory m = estimate_radiosity_memory(x.world, x.radiosity_replicate(0), x.setup.replicates, ranks().size());
-    e.form_factor_bytes = m.form_factors;
-    e.solution_bytes = m.solution;
-    e.form_factor_rays = m.form_factor_rays;
-    e.sun_rays = m.sun_rays;
-    e.brf_rays = std::uint64_t(x.views.size()) * std::uint64_t(x.sensor.rays_per_view) * 2;  // a ray and its shadow ray
-  }
-  if (x.solver != SolverKind::radiosity) {
-    e.photons = x.photon.traced();
-    e.photon_bytes = estimate_photon_bytes(x.world, x.views.size(), x.photon);
-  }
+  for (const SolverEntry& solver : solver_entries())
+    if (solver.used(x.solver)) solver.estimate(x, e);
   e.output_bytes = output_bytes(x, outputs);
   return e;
 }

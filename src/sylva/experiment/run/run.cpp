@@ -9,6 +9,7 @@
 #include <sylva/experiment/output/tables.hpp>
 #include <sylva/experiment/output/writers.hpp>
 #include <sylva/experiment/run/estimate.hpp>
+#include <sylva/experiment/run/solvers.hpp>
 #include <sylva/photon/tracer.hpp>
 #include <sylva/radiative/replicates.hpp>
 #include <sylva/radiative/sun_check.hpp>
@@ -40,21 +41,6 @@ const SolverRun* RunResult::photon() const {
   for (const SolverRun& r : runs)
     if (r.solution.photon) return &r;
   return nullptr;
-}
-
-std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& x) {
-  std::vector<std::unique_ptr<Solver>> out;
-  if (x.solver != SolverKind::photon) {
-    if (x.setup.replicates < 2) {
-      out.push_back(std::make_unique<RadiositySolver>(x.radiosity));
-    } else {
-      std::vector<RadiosityOptions> replicates;
-      for (int r = 0; r < x.setup.replicates; ++r) replicates.push_back(x.radiosity_replicate(r));
-      out.push_back(std::make_unique<ReplicatedRadiositySolver>(replicates));
-    }
-  }
-  if (x.solver != SolverKind::radiosity) out.push_back(std::make_unique<PhotonTracer>(x.photon));
-  return out;
 }
 
 SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {

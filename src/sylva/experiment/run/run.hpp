@@ -49,7 +49,7 @@ struct RunResult {
   const SolverRun* photon() const;
 };
 
-// The solvers an experiment asks for (`solver:`), primary first.
+// The solvers an experiment asks for (`solver:`), primary first (run/solvers.hpp).
 std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& experiment);
 
 // Solves the experiment's scene with `solver` and takes the BRF toward its views: the solver's own

@@ -37,7 +37,8 @@ struct SweepCase {
 };
 
 // The sweep's brf.csv and energy.csv, cut into its combinations' rows with the leading value removed,
-// equal the tables of the separate runs, line for line (the columns' printed digits).
+// equal the tables of the separate runs, line for line (the columns' printed digits); the same sweep run
+// in memory gives the separate runs' doubles exactly.
 void expect_sweep_equals_runs(const SweepCase& c) {
   SCOPED_TRACE(c.name);
   const fs::path dir = test::fresh_temp_dir("sweep_" + c.name);
@@ -48,8 +49,25 @@ void expect_sweep_equals_runs(const SweepCase& c) {
   EXPECT_EQ(r.runs, c.values.size());
   EXPECT_EQ(r.scenes_built, c.scenes);
   EXPECT_EQ(r.solvers_made, c.solvers);
+  std::vector<RunResult> alone;
   for (std::size_t i = 0; i < c.values.size(); ++i)
-    run_experiment(parse_experiment(c.singles[i], (dir / "x.yaml").string()), {dir / ("single_" + std::to_string(i)), false});
+    alone.push_back(run_experiment(parse_experiment(c.singles[i], (dir / "x.yaml").string()),
+                                   {dir / ("single_" + std::to_string(i)), false}));
+  // The same sweep in memory: every BRF and budget term equal to the separate run's, bit for bit.
+  const std::vector<SweepRun> in_memory = solve_sweep(ExperimentSpec::load(dir / "s.yaml"));
+  ASSERT_EQ(in_memory.size(), c.values.size());
+  for (std::size_t i = 0; i < c.values.size(); ++i) {
+    const SolverRun& a = alone[i].primary();
+    const SolverRun& b = in_memory[i].result.primary();
+    ASSERT_EQ(a.brf.size(), b.brf.size());
+    for (std::size_t v = 0; v < a.brf.size(); ++v)
+      for (std::size_t band = 0; band < a.brf[v].bands.size(); ++band) {
+        EXPECT_EQ(a.brf[v].bands[band].brf, b.brf[v].bands[band].brf) << c.values[i] << " view " << v;
+        EXPECT_EQ(a.brf[v].bands[band].standard_error, b.brf[v].bands[band].standard_error) << c.values[i] << " view " << v;
+      }
+    EXPECT_EQ(a.solution.energy.absorbed, b.solution.energy.absorbed) << c.values[i];
+    EXPECT_EQ(a.solution.energy.incident, b.solution.energy.incident) << c.values[i];
+  }
   for (const char* table : {"brf.csv", "energy.csv"}) {
     const std::vector<std::string> swept = lines_of(dir / "sweep" / table);
     ASSERT_FALSE(swept.empty());

@@ -45,6 +45,10 @@ RadiosityOptions Experiment::radiosity_replicate(int r) const {
 }
 
 
+const char* solver_kind_name(SolverKind k) {
+  return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
+}
+
 const char* view_layout_name(ViewLayout l) {
   return l == ViewLayout::plane ? "plane" : l == ViewLayout::hemisphere ? "hemisphere" : "list";
 }

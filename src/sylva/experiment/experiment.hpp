@@ -38,6 +38,7 @@ const char* view_layout_name(ViewLayout layout);  // "plane", "hemisphere", "lis
 
 // Which solver a run uses: the radiosity model, photon tracing (docs/photon.md), or both side by side.
 enum class SolverKind { radiosity, photon, both };
+const char* solver_kind_name(SolverKind kind);  // "radiosity", "photon", "both": the names `solver:` takes
 
 // What the `radiosity:` section sets beside the solver's own options (RadiosityOptions).
 struct RadiositySetup {

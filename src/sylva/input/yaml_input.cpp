@@ -335,16 +335,6 @@ bool ReadLog::same_in(const YAML::Node& root) const {
   return true;
 }
 
-std::vector<std::string> ReadLog::paths() const {
-  std::vector<std::string> out;
-  for (const Entry& e : m_entries) {
-    std::string p;
-    for (const input_detail::PathStep& s : e.path) p += s.is_index ? fmt::format("[{}]", s.index) : (p.empty() ? "" : ".") + s.key;
-    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
-  }
-  return out;
-}
-
 ReadScope::ReadScope(const YamlMap& map, ReadLog& log) : m_doc(map.m_doc), m_log(&log) { m_doc->logs.push_back(m_log); }
 
 ReadScope::~ReadScope() { std::erase(m_doc->logs, m_log); }

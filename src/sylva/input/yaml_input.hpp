@@ -44,8 +44,6 @@ class ReadLog {
   // was absent); values compare as YAML trees, scalars by their text.
   bool same_in(const YAML::Node& root) const;
   std::size_t size() const { return m_entries.size(); }
-  // The key paths read, "scene.plants[0].lai" (for messages and tests).
-  std::vector<std::string> paths() const;
 
  private:
   friend class YamlMap;

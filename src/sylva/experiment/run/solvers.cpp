@@ -45,10 +45,6 @@ constexpr SolverEntry entries[] = {
 
 std::span<const SolverEntry> solver_entries() { return entries; }
 
-const char* solver_kind_name(SolverKind k) {
-  return k == SolverKind::radiosity ? "radiosity" : (k == SolverKind::photon ? "photon" : "both");
-}
-
 std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& x) {
   std::vector<std::unique_ptr<Solver>> out;
   for (const SolverEntry& s : entries)

@@ -25,9 +25,6 @@ struct SolverEntry {
 // In the order a run runs them: the primary solver first.
 std::span<const SolverEntry> solver_entries();
 
-// "radiosity", "photon", "both".
-const char* solver_kind_name(SolverKind kind);
-
 // The solvers an experiment asks for (`solver:`), primary first.
 std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& experiment);
 

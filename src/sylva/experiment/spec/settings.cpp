@@ -157,10 +157,13 @@ void read_solvers(YamlMap& top, Experiment& x) {
     read_options(r, x.setup, radiosity_setup_options());
   }
   const std::string solver = top.get_or<std::string>("solver", "radiosity");
-  if (solver == "radiosity") x.solver = SolverKind::radiosity;
-  else if (solver == "photon") x.solver = SolverKind::photon;
-  else if (solver == "both") x.solver = SolverKind::both;
-  else top.fail("solver", fmt::format("'{}' is not radiosity, photon or both", solver));
+  bool known = false;
+  for (SolverKind k : {SolverKind::radiosity, SolverKind::photon, SolverKind::both})
+    if (solver == solver_kind_name(k)) {
+      x.solver = k;
+      known = true;
+    }
+  if (!known) top.fail("solver", fmt::format("'{}' is not radiosity, photon or both", solver));
   x.photon.seed = x.seed;
   if (top.has("photon")) {
     YamlMap p = top.map("photon");

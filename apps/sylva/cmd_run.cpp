@@ -21,6 +21,7 @@ struct RunArgs {
   std::string out;
   bool force = false;
   bool report = false;
+  bool resume = false;
   std::string outputs;  // --outputs: overrides the experiment's `outputs:`
 };
 }  // namespace
@@ -31,6 +32,8 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("experiment", args->file, "Experiment file (YAML, see docs/experiment.md)")->required();
   sub->add_option("-o,--output", args->out, "Output folder")->required();
   sub->add_flag("--force", args->force, "Write into an existing, non-empty output folder");
+  sub->add_flag("--resume", args->resume,
+                "A sweep: continue the one recorded in the output folder from its completed combinations");
   sub->add_flag("--report", args->report, "Then write report.html in the folder (as sylva report does)");
   sub->add_option("--outputs", args->outputs,
                   "Files to write, comma-separated (brf.csv,brf.nc,fractions.csv,energy.csv,patches.csv,scene.ply,"
@@ -39,17 +42,20 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
             std::optional<OutputSelection> outputs;
             if (!args->outputs.empty()) outputs = parse_output_flag(args->outputs);
             if (!read_sweep(args->file).empty()) {
-              if (outputs) throw InputError(fmt::format("{}: --outputs: a sweep writes brf.csv, energy.csv and run.json", args->file));
+              if (outputs)
+                throw InputError(fmt::format("{}: --outputs: a sweep writes brf.csv, energy.csv, lut.nc and run.json", args->file));
               if (args->report)
                 throw InputError(fmt::format("{}: --report: a sweep's folder has no report yet", args->file));
               SweepResult r;
               watch_outputs(
-                  args->out, [] { return std::vector<std::string>{"brf.csv", "energy.csv", "run.json"}; },
-                  [&] { r = run_sweep(args->file, {args->out, args->force}); });
-              fmt::print("sweep: {} runs, {} scenes built, {:.2f} s; wrote {} files in {}\n", r.runs, r.scenes_built,
-                         r.seconds_total, r.files.size(), args->out);
+                  args->out, [] { return std::vector<std::string>{"brf.csv", "energy.csv", "lut.nc", "run.json"}; },
+                  [&] { r = run_sweep(args->file, {args->out, args->force, std::nullopt, args->resume}); });
+              fmt::print("sweep: {} runs ({} from the folder's record), {} scenes built, {} solvers made, {:.2f} s; wrote {} files in {}\n",
+                         r.runs, r.resumed, r.scenes_built, r.solvers_made, r.seconds_total, r.files.size(), args->out);
               return;
             }
+            if (args->resume)
+              throw InputError(fmt::format("{}: --resume: only a sweep resumes; this file has no sweep section", args->file));
             std::optional<Experiment> loaded;
             RunResult r;
             watch_outputs(

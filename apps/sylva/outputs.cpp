@@ -37,6 +37,15 @@ std::string OutputWatch::report(const std::vector<std::string>& expected) const 
                                     : fmt::format("kept the complete files {} in {}", join(written), m_dir.string());
   if (!missing.empty()) out += fmt::format("; not written: {}", join(missing));
   if (!stale.empty()) out += fmt::format(" ({} still holds older copies of {})", m_dir.string(), join(stale));
+  // A sweep's record of its completed combinations (experiment/run/sweep_record.hpp), from which it resumes.
+  const fs::path record = m_dir / "combinations";
+  if (fs::is_directory(record, ec)) {
+    std::size_t done = 0;
+    for (const auto& e : fs::directory_iterator(record, ec))
+      done += e.path().extension() == ".json" && e.path().filename() != "sweep.json";
+    out += fmt::format("; the sweep's record {} holds {} completed combination{}: `sylva run --resume` continues from them",
+                       record.string(), done, done == 1 ? "" : "s");
+  }
   return out;
 }
 

@@ -27,6 +27,7 @@ grep -Eq "^sylva: interrupted by SIG(INT|TERM) during .*; nothing was written in
 leftovers=$(find "$out" -name '*.tmp*')
 [ -z "$leftovers" ] || fail "temporary files left: $leftovers"
 [ "$(cat "$out/brf.csv")" = "an earlier run's table" ] || fail "the earlier brf.csv was changed"
-[ "$(ls "$out")" = "brf.csv" ] || fail "files other than the earlier brf.csv: $(ls "$out")"
+# A sweep keeps the record of its completed combinations beside them, from which --resume continues.
+[ "$(ls "$out" | grep -vx combinations)" = "brf.csv" ] || fail "files other than the earlier brf.csv: $(ls "$out")"
 cat "$out.stderr"
 echo "interrupted cleanly: exit code $rc"

@@ -15,9 +15,13 @@ add_library(sylva_experiment
   run/run.cpp
   run/solvers.cpp
   run/sweep.cpp
+  run/sweep_plan.cpp
+  run/sweep_record.cpp
   run/estimate.cpp
   run/compare.cpp
+  output/netcdf_dataset.cpp
   output/netcdf_output.cpp
+  output/lut_netcdf.cpp
   output/plot.cpp
   output/plots.cpp
   output/run_record.cpp

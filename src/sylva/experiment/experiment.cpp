@@ -24,6 +24,15 @@ Experiment build(const ExperimentSpec& spec, BuildCache* cache) {
   return x;
 }
 
+void check_settings(const ExperimentSpec& spec) {
+  Experiment x;
+  YamlMap top = YamlMap::from_node(spec.root, spec.file);
+  read_settings(top, x);
+  check_material_entries(top, x.bands);
+  if (top.has("scene")) top.mark_read("scene");
+  top.finish();
+}
+
 Experiment parse_experiment(const std::string& text, const std::string& name) {
   return build(ExperimentSpec::parse(text, name));
 }

@@ -111,6 +111,10 @@ class BuildCache {
 // valid). InputError names file:line:column, key and value; every unknown key is reported at once.
 Experiment build(const ExperimentSpec& spec, BuildCache* cache = nullptr);
 
+// Reads and checks everything build() would but the scene: the settings and the materials (fast; a sweep
+// checks every combination with it before any work).
+void check_settings(const ExperimentSpec& spec);
+
 // build() of a file or a text.
 Experiment load_experiment(const std::filesystem::path& file);
 Experiment parse_experiment(const std::string& text, const std::string& name);

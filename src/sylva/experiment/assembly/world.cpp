@@ -166,6 +166,12 @@ void BuildCache::keep(std::unique_ptr<Entry> entry) {
 }
 
 
+void check_material_entries(YamlMap& top, const BandSet& bands) {
+  if (!top.has("materials")) return;
+  YamlMap materials = top.map("materials");
+  for (const std::string& key : materials.keys()) read_material(materials.map(key), key, bands, false);
+}
+
 // The scene, then the materials (the ground the scene has decides their default kinds), then what the
 // crowns add to both; the radiative scene of all of it. With a cache, the last world's geometry is reused
 // when building the scene would read the same values (ReadLog) and its finishing steps the same inputs.

@@ -12,4 +12,8 @@ namespace sylva {
 // x.element_size_m. InputError names file:line:column, the key and the value.
 RadiativeScene read_world(YamlMap& top, Experiment& x, const Illumination& light, BuildCache* cache);
 
+// Reads and checks every material of `materials` without a scene (a sweep's check of its combinations
+// before any work): the errors read_world would give for them, but that of a ground's back side.
+void check_material_entries(YamlMap& top, const BandSet& bands);
+
 }  // namespace sylva

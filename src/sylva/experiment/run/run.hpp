@@ -23,6 +23,7 @@ struct RunOptions {
   bool force = false;  // write into an existing, non-empty folder
   // The files to write, in place of the experiment's `outputs:` (the CLI's --outputs; Python's outputs=).
   std::optional<OutputSelection> outputs = std::nullopt;
+  bool resume = false;  // a sweep: continue the one recorded in the folder (experiment/run/sweep_record.hpp)
 
   const OutputSelection& outputs_of(const Experiment& x) const { return outputs ? *outputs : x.outputs; }
 };

@@ -44,14 +44,13 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
             if (!read_sweep(args->file).empty()) {
               if (outputs)
                 throw InputError(fmt::format("{}: --outputs: a sweep writes brf.csv, energy.csv, lut.nc and run.json", args->file));
-              if (args->report)
-                throw InputError(fmt::format("{}: --report: a sweep's folder has no report yet", args->file));
               SweepResult r;
               watch_outputs(
                   args->out, [] { return std::vector<std::string>{"brf.csv", "energy.csv", "lut.nc", "run.json"}; },
                   [&] { r = run_sweep(args->file, {args->out, args->force, std::nullopt, args->resume}); });
               fmt::print("sweep: {} runs ({} from the folder's record), {} scenes built, {} solvers made, {:.2f} s; wrote {} files in {}\n",
                          r.runs, r.resumed, r.scenes_built, r.solvers_made, r.seconds_total, r.files.size(), args->out);
+              if (args->report) print_report_result(write_report(args->out));
               return;
             }
             if (args->resume)

@@ -7,6 +7,7 @@
 #include <sylva/core/progress.hpp>
 #include <sylva/experiment/run/run.hpp>
 #include <sylva/experiment/run/solvers.hpp>
+#include <sylva/experiment/output/lut_netcdf.hpp>
 #include <sylva/experiment/run/sweep.hpp>
 #include <sylva/formats/outputs.hpp>
 #include <sylva/version_info.hpp>
@@ -23,6 +24,19 @@ struct Run {
   ExperimentPtr experiment;
   RunResult result;
 };
+
+// A sweep solved in memory as lut.nc would hold it (SweepResult.to_xarray writes it and reads it back).
+struct SweepCube {
+  ExperimentSpec spec;
+  SweepPlan plan;
+  std::vector<LutCell> cells;
+};
+
+py::list sweep_axes(const std::vector<SweepAxis>& axes) {
+  py::list out;
+  for (const SweepAxis& a : axes) out.append(py::make_tuple(a.key, a.values, a.dimension));
+  return out;
+}
 
 const char* solver_name(SolverKind k) { return solver_kind_name(k); }
 
@@ -376,11 +390,15 @@ void bind_experiment(py::module_& m) {
           py::gil_scoped_release release;
           runs = solve_sweep(spec, &counts);
         }
-        py::list axes, out;
-        for (const SweepAxis& a : read_sweep(spec)) axes.append(py::make_tuple(a.key, a.values));
-        for (SweepRun& r : runs) out.append(py::make_tuple(r.values, Run{r.experiment, std::move(r.result)}));
+        py::list out;
+        auto cube = std::make_shared<SweepCube>(SweepCube{spec, SweepPlan::read(spec), {}});
+        for (SweepRun& r : runs) {
+          cube->cells.push_back(lut_cell(*r.experiment, r.result.primary(), r.seconds));
+          out.append(py::make_tuple(r.values, Run{r.experiment, std::move(r.result)}, r.seconds));
+        }
         py::dict d;
-        d["axes"] = axes;
+        d["axes"] = sweep_axes(cube->plan.axes());
+        d["cube"] = cube;
         d["runs"] = out;
         d["scenes_built"] = counts.scenes_built;
         d["solvers_made"] = counts.solvers_made;
@@ -401,26 +419,37 @@ void bind_experiment(py::module_& m) {
       },
       py::arg("spec"), "Builds an experiment from its specification (sylva.load).");
 
+  py::class_<SweepCube, std::shared_ptr<SweepCube>>(m, "_SweepCube", "A sweep's cube (sylva.SweepResult.to_xarray).")
+      .def(
+          "write",
+          [](const SweepCube& c, const std::filesystem::path& path) {
+            const std::string mismatch = lut_mismatch(c.plan, c.cells);
+            if (!mismatch.empty()) throw InputError("the sweep makes no cube: " + mismatch);
+            write_lut_netcdf(c.plan, c.spec, c.cells, path);
+          },
+          py::arg("path"), "Writes lut.nc's cube to `path`; InputError if the combinations make none.");
   m.def(
       "run_sweep",
-      [](const ExperimentSpec& spec, const std::filesystem::path& out, bool force) {
+      [](const ExperimentSpec& spec, const std::filesystem::path& out, bool force, bool resume) {
         SweepResult r;
         {
           py::gil_scoped_release release;
-          r = run_sweep(spec, {out, force});
+          r = run_sweep(spec, {out, force, std::nullopt, resume});
         }
         py::dict d;
         d["runs"] = r.runs;
+        d["resumed"] = r.resumed;
         d["scenes_built"] = r.scenes_built;
         d["solvers_made"] = r.solvers_made;
         d["seconds_total"] = r.seconds_total;
         d["files"] = r.files;
         return d;
       },
-      py::arg("spec"), py::arg("out"), py::arg("force") = false,
+      py::arg("spec"), py::arg("out"), py::arg("force") = false, py::arg("resume") = false,
       "Runs every combination of an experiment file's `sweep:` section into the folder `out`, as\n"
-      "`sylva run` does for such a file (one brf.csv with a leading column per swept key). Returns a\n"
-      "dict: runs, scenes_built, seconds_total, files.");
+      "`sylva run` does for such a file (brf.csv and energy.csv with a leading column per swept key,\n"
+      "lut.nc, run.json; with resume, continuing the sweep recorded there). Returns a dict: runs,\n"
+      "resumed, scenes_built, solvers_made, seconds_total, files.");
   m.def(
       "read_sweep",
       [](const std::filesystem::path& file) {

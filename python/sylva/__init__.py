@@ -117,17 +117,20 @@ Experiment.solve = _solve
 
 
 def run_sweep(source: Union[Mapping, str, os.PathLike], out: Optional[Union[str, os.PathLike]] = None,
-              force: bool = False, name: str = "<dict>"):
+              force: bool = False, name: str = "<dict>", resume: bool = False):
     """Runs every combination of the `sweep:` section of a file (a path) or a dict (docs/experiment.md,
     "Sweeps"), reusing the scene and form factors where that gives the same numbers.
 
-    With `out`: into that folder, as `sylva run` does for such a file (one brf.csv and energy.csv with a
-    leading column per swept key, run.json); returns a dict: runs, scenes_built, solvers_made,
+    With `out`: into that folder, as `sylva run` does for such a file (brf.csv and energy.csv with a
+    leading column per swept key, lut.nc, run.json, the record of its combinations; with resume=True,
+    continuing the sweep recorded there); returns a dict: runs, resumed, scenes_built, solvers_made,
     seconds_total, files. Without: in memory, writing nothing; returns a SweepResult whose runs are
-    RunResults and whose to_xarray() is one Dataset with a dimension per swept key."""
+    RunResults and whose to_xarray() is lut.nc's Dataset."""
     spec = _spec(source, name)
     if out is not None:
-        return _sylva.run_sweep(spec, os.fspath(out), force)
+        return _sylva.run_sweep(spec, os.fspath(out), force, resume)
+    if resume:
+        raise ValueError("run_sweep: resume=True needs the folder `out` the sweep was started in")
     return SweepResult(_sylva._solve_sweep(spec))
 
 

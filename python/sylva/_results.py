@@ -407,44 +407,47 @@ def _coordinate(values: list):
         return np.asarray(values, dtype=object)
 
 
+def _typed(value: str):
+    """A swept value as the file means it: a number when it reads as one, else its text."""
+    try:
+        return float(value)
+    except ValueError:
+        return value
+
+
 class SweepResult:
     """The combinations of a sweep solved in memory (sylva.run_sweep without a folder).
 
-    axes: (key, values) per swept key, in the file's order (values as the file lists them); runs: one
-    RunResult per combination, the last key varying fastest; scenes_built, solvers_made: what the sweep
-    built (the rest it reused); seconds_total. to_xarray(): one Dataset with a dimension per swept key
-    (its coordinate the values, as numbers when they all are) before band, view and component."""
+    axes: (key, values, dimension) per swept key, in the file's order, values as numbers when they all are
+    (else their text); keys of one zipped group share their dimension. runs: one RunResult per combination,
+    the last dimension varying fastest, with values (its value of each key, typed likewise) and seconds
+    (its wall time) beside them; scenes_built, solvers_made: what the sweep built (the rest it reused);
+    seconds_total. to_xarray(): the Dataset of lut.nc (docs/formats.md), a dimension per sweep dimension
+    before band, view and component."""
 
     def __init__(self, d: dict):
-        self.axes = [(k, list(v)) for k, v in d["axes"]]
-        self.runs = [RunResult(run, None) for _, run in d["runs"]]
-        self.values = [list(v) for v, _ in d["runs"]]
+        self.axes = [(k, _coordinate(v).tolist(), dim) for k, v, dim in d["axes"]]
+        self.runs = [RunResult(run, None) for _, run, _ in d["runs"]]
+        self.values = [[_typed(x) for x in v] for v, _, _ in d["runs"]]
+        self.seconds = [s for _, _, s in d["runs"]]
         self.scenes_built = d["scenes_built"]
         self.solvers_made = d["solvers_made"]
         self.seconds_total = d["seconds_total"]
+        self._cube = d["cube"]
 
     def to_xarray(self):
+        """lut.nc's Dataset, written by the same code as `sylva run` writes it, read back into memory."""
         xr = _xarray()
-        keys = [k for k, _ in self.axes]
-        sets = [r.to_xarray() for r in self.runs]
-        for ds in sets:
-            for a in ("experiment_text", "history", "sun_zenith_deg", "sun_azimuth_deg", "diffuse_fraction", "seed"):
-                ds.attrs.pop(a, None)
-
-        def nested(level: int, first: int):
-            if level == len(keys):
-                return sets[first]
-            stride = int(np.prod([len(v) for _, v in self.axes[level + 1:]], dtype=int))
-            return [nested(level + 1, first + i * stride) for i in range(len(self.axes[level][1]))]
-
-        ds = xr.combine_nested(nested(0, 0), concat_dim=keys, data_vars="all", coords="different",
-                               compat="equals", join="outer", combine_attrs="drop_conflicts")
-        ds = ds.transpose(*keys, ...)
-        for key, values in self.axes:
-            ds = ds.assign_coords({key: (key, _coordinate(values), {"long_name": f"swept key {key}"})})
-        ds.attrs["sweep"] = ", ".join(keys)
-        return ds
+        import tempfile
+        with tempfile.TemporaryDirectory(prefix="sylva_lut_") as tmp:
+            path = os.path.join(tmp, "lut.nc")
+            self._cube.write(path)
+            with xr.open_dataset(path) as ds:
+                return ds.load()
 
     def __repr__(self) -> str:
-        shape = " x ".join(f"{k} ({len(v)})" for k, v in self.axes)
+        dims = {}
+        for _, v, dim in self.axes:
+            dims[dim] = len(v)
+        shape = " x ".join(f"{k} ({n})" for k, n in dims.items())
         return f"<sylva.SweepResult {shape}: {len(self.runs)} runs, {self.scenes_built} scenes built>"

@@ -173,16 +173,27 @@ def test_a_sweep_in_memory_is_one_dataset_with_a_dimension_per_key(small, tmp_pa
     small["sweep"] = {"sun.zenith": [20, 40], "materials.soil.reflectance": [[0.19, 0.56], [0.25, 0.6]]}
     s = sylva.run_sweep(small)
     assert len(s.runs) == 4 and s.scenes_built == 1
+    # Values as the file means them: numbers, or the text of a list.
+    assert s.axes[0] == ("sun.zenith", [20.0, 40.0], "sun.zenith")
+    assert s.values[1] == [20.0, "[0.25, 0.6]"]
     ds = s.to_xarray()
-    assert ds["brf"].dims[:2] == ("sun.zenith", "materials.soil.reflectance")
-    assert list(ds["sun.zenith"].values) == [20.0, 40.0]
+    assert ds["brf"].dims == ("sun_zenith", "materials_soil_reflectance", "band", "view")
+    assert list(ds["sun_zenith"].values) == [20.0, 40.0]
+    assert ds["sun_zenith"].attrs["sweep_key"] == "sun.zenith" and ds["sun_zenith"].attrs["units"] == "degree"
+    assert list(ds["materials_soil_reflectance"].values) == ["[0.19, 0.56]", "[0.25, 0.6]"]
     # Each cell is the run of the file with those values.
     one = dict(small)
     del one["sweep"]
     one["sun"] = dict(small["sun"], zenith=40)
     one["materials"] = dict(small["materials"], soil={"reflectance": [0.25, 0.6]})
     r = sylva.run_experiment(one)
-    assert np.array_equal(ds["brf"].isel({"sun.zenith": 1, "materials.soil.reflectance": 1}).values, r.brf.brf)
+    assert np.array_equal(ds["brf"].isel(sun_zenith=1, materials_soil_reflectance=1).values, r.brf.brf)
     # The same sweep into a folder: the same numbers in its brf.csv.
     d = sylva.run_sweep(small, tmp_path / "out")
     assert d["runs"] == 4 and d["scenes_built"] == 1
+    # Its lut.nc is the Dataset to_xarray() gave, but for the wall times.
+    import xarray as xr
+    with xr.open_dataset(tmp_path / "out" / "lut.nc") as f:
+        disk = f.load()
+    assert disk.drop_vars("seconds").equals(ds.drop_vars("seconds"))
+    assert set(disk.data_vars) >= {"brf", "stderr", "albedo", "absorbed", "absorbed_canopy", "transmitted", "seed"}

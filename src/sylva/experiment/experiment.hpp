@@ -101,6 +101,9 @@ class BuildCache {
   struct Entry;
   Entry* last() const { return m_last.get(); }
   void keep(std::unique_ptr<Entry> entry);
+  // The InputError the last scene's building would give for `spec`'s numbers at the places it read them
+  // with a range (input/yaml_input.hpp, ReadLog::check_ranges); none without a last scene.
+  void check_ranges(const ExperimentSpec& spec) const;
 
  private:
   std::unique_ptr<Entry> m_last;

@@ -211,6 +211,7 @@ template <> bool YamlMap::get<bool>(const std::string& key) {
 
 double YamlMap::get_number(const std::string& key, double lo, double hi) {
   const double v = get<double>(key);
+  for (ReadLog* log : m_doc->logs) log->m_entries.back().range = std::pair{lo, hi};  // get() logged it last
   if (v < lo || v > hi) fail(key, fmt::format("{} is outside [{}, {}]", v, lo, hi));
   return v;
 }
@@ -333,6 +334,19 @@ bool ReadLog::same_in(const YAML::Node& root) const {
   for (const Entry& e : m_entries)
     if (!same_tree(e.value, at_path(root, e.path))) return false;
   return true;
+}
+
+void ReadLog::check_ranges(const YAML::Node& root, const std::string& file) const {
+  for (const Entry& e : m_entries) {
+    if (!e.range) continue;
+    const YAML::Node n = at_path(root, e.path);
+    double v = 0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) continue;  // reading it names what it is instead
+    if (v >= e.range->first && v <= e.range->second) continue;
+    std::string path;
+    for (const input_detail::PathStep& s : e.path) path += s.is_index ? fmt::format("[{}]", s.index) : (path.empty() ? "" : ".") + s.key;
+    throw InputError(location(file, n.Mark()), fmt::format("{}: {} is outside [{}, {}]", path, v, e.range->first, e.range->second));
+  }
 }
 
 ReadScope::ReadScope(const YamlMap& map, ReadLog& log) : m_doc(map.m_doc), m_log(&log) { m_doc->logs.push_back(m_log); }

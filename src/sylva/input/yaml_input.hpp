@@ -44,12 +44,17 @@ class ReadLog {
   // was absent); values compare as YAML trees, scalars by their text.
   bool same_in(const YAML::Node& root) const;
   std::size_t size() const { return m_entries.size(); }
+  // Checks `root`'s numbers at the paths this log read through get_number() against the ranges they were
+  // read with: the same InputError as reading them would give (a sweep checks every combination's values
+  // so, before any work, after building its first scene). `file` names the document in messages.
+  void check_ranges(const YAML::Node& root, const std::string& file) const;
 
  private:
   friend class YamlMap;
   struct Entry {
     std::vector<input_detail::PathStep> path;
     YAML::Node value;  // undefined: the key was absent
+    std::optional<std::pair<double, double>> range;  // read by get_number(): its accepted [lo, hi]
   };
   std::vector<Entry> m_entries;
 };

@@ -4,3 +4,5 @@ sylva_test(real_world_test real_world_test.cpp)
 sylva_test(netcdf_output_test netcdf_output_test.cpp)
 target_link_libraries(netcdf_output_test PRIVATE PkgConfig::NETCDF)  # reads brf.nc back through the C API
 sylva_test(sweep_test sweep_test.cpp option_tables_test.cpp)
+sylva_test(lut_test lut_test.cpp)
+target_link_libraries(lut_test PRIVATE PkgConfig::NETCDF)  # reads lut.nc back through the C API

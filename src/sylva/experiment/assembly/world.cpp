@@ -160,6 +160,10 @@ struct BuildCache::Entry {
 BuildCache::BuildCache() = default;
 BuildCache::~BuildCache() = default;
 
+void BuildCache::check_ranges(const ExperimentSpec& spec) const {
+  if (m_last) m_last->reads.check_ranges(spec.root, spec.file);
+}
+
 void BuildCache::keep(std::unique_ptr<Entry> entry) {
   m_last = std::move(entry);
   ++m_scenes_built;

@@ -247,10 +247,12 @@ std::vector<SweepAxis> read_sweep(const std::filesystem::path& file) { return re
 
 std::vector<SweepAxis> read_sweep(const ExperimentSpec& spec) { return SweepPlan::read(spec).axes(); }
 
-void check_combinations(const SweepPlan& plan, const ExperimentSpec& base) {
+void check_combinations(const SweepPlan& plan, const ExperimentSpec& base, const BuildCache* built) {
   for (std::size_t i = 0; i < plan.combinations(); ++i) {
     try {
-      check_settings(plan.spec_of(base, i));
+      const ExperimentSpec spec = plan.spec_of(base, i);
+      check_settings(spec);
+      if (built) built->check_ranges(spec);
     } catch (const InputError& e) {
       throw in_combination(e, plan, i);
     }
@@ -261,7 +263,7 @@ std::vector<SweepRun> solve_sweep(const ExperimentSpec& spec, SweepResult* count
   const auto t0 = Clock::now();
   const SweepPlan plan = SweepPlan::read(spec);
   if (plan.empty()) throw InputError(fmt::format("{}: has no sweep section", spec.file));
-  check_combinations(plan, spec);
+  check_combinations(plan, spec, nullptr);
   std::vector<SweepRun> out(plan.combinations());
   BuildCache worlds;
   std::size_t solvers = 0;
@@ -288,22 +290,17 @@ SweepResult run_sweep(const ExperimentSpec& spec, const RunOptions& o) {
   const auto t0 = Clock::now();
   const SweepPlan plan = SweepPlan::read(spec);
   if (plan.empty()) throw InputError(fmt::format("{}: has no sweep section", spec.file));
-  check_combinations(plan, spec);
+  check_combinations(plan, spec, nullptr);
   const SweepRecords records(o.out);
   check_folder(spec, o, records);
   const Ranks& group = ranks();
   group.all(true);  // every rank has checked the folder before rank 0 changes it
-  if (group.root()) {
-    std::filesystem::create_directories(o.out);
-    if (!o.resume) records.start(spec);
-  }
-  group.all(true);  // the record is started before any rank adds to it
 
   // The combinations still to run, in their order; each rank runs a block of consecutive ones, so that they
   // still share its scene and solver.
   SweepResult res;
   res.runs = plan.combinations();
-  const std::vector<bool> done = recorded(records, res.runs);
+  const std::vector<bool> done = o.resume ? recorded(records, res.runs) : std::vector<bool>(res.runs, false);
   std::vector<std::size_t> todo;
   for (std::size_t i : execution_order(plan))
     if (!done[i]) todo.push_back(i);
@@ -311,8 +308,23 @@ SweepResult run_sweep(const ExperimentSpec& spec, const RunOptions& o) {
   const Blocks blocks(todo.size(), 1, group.size());
   const std::vector<std::size_t> mine(todo.begin() + std::ptrdiff_t(blocks.begin(group.rank())),
                                       todo.begin() + std::ptrdiff_t(blocks.end(group.rank())));
-  std::string made;  // this rank's records, one JSON line each
+  // Every combination's numbers that the scene reads with a range, checked against those of a first scene
+  // built before anything is written (the combinations' own run reuses it).
   BuildCache worlds;
+  if (!mine.empty()) {
+    try {
+      build(plan.spec_of(spec, mine.front()), &worlds);
+    } catch (const InputError& e) {
+      throw in_combination(e, plan, mine.front());
+    }
+    check_combinations(plan, spec, &worlds);
+  }
+  if (group.root()) {
+    std::filesystem::create_directories(o.out);
+    if (!o.resume) records.start(spec);
+  }
+  group.all(true);  // the record is started before any rank adds to it
+  std::string made;  // this rank's records, one JSON line each
   std::size_t solvers = 0;
   for_each_combination(spec, plan, mine, worlds, solvers,
                        [&](std::size_t i, Experiment&& x, SolverRun&& r, double seconds) {

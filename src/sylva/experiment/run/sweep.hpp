@@ -27,8 +27,9 @@ std::vector<SweepAxis> read_sweep(const std::filesystem::path& file);
 std::vector<SweepAxis> read_sweep(const ExperimentSpec& spec);
 
 // Checks every combination's settings and materials (experiment.hpp, check_settings), which is fast,
-// before any work: InputError at the value's line in the sweep section, naming the combination.
-void check_combinations(const SweepPlan& plan, const ExperimentSpec& base);
+// and with `built`, its numbers at the places the last scene built read them with a range
+// (BuildCache::check_ranges): InputError at the value's line in the sweep section, naming the combination.
+void check_combinations(const SweepPlan& plan, const ExperimentSpec& base, const BuildCache* built);
 
 struct SweepResult {
   // Scenes built and primary solvers made (each builds its own form factors): summed over the ranks.

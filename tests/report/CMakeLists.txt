@@ -34,10 +34,36 @@ set_tests_properties(report.write_compare PROPERTIES FIXTURES_REQUIRED report_co
 add_test(NAME report.browser_compare COMMAND ${browser} ${out}/compare/report.html --screenshot ${out}/screenshots/compare.png
          --expect-sections comparison,nd)
 
+# A sweep by `sylva run` (a numeric axis, the LAI, and a categorical one, the soil's reflectance per band),
+# then `sylva report`, which notes nothing missing; and a sweep's folder written by hand whose two keys vary
+# together (sweep_zipped/README.txt). The browser counts each chart's curves (bands; twice for the energy:
+# canopy and albedo) and points, and switches a <select> of each kind.
+add_test(NAME report.run_sweep COMMAND sylva_cli -q run ${here}/sweep.yaml -o ${out}/sweep_run --force)
+add_test(NAME report.write_sweep COMMAND sylva_cli report ${out}/sweep_run)
+set_tests_properties(report.run_sweep PROPERTIES FIXTURES_SETUP report_sweep_run)
+set_tests_properties(report.write_sweep PROPERTIES FIXTURES_REQUIRED report_sweep_run FIXTURES_SETUP report_sweep
+  PASS_REGULAR_EXPRESSION "^wrote .*sweep_run/report.html \\([0-9.]+ MB\\) in")
+add_test(NAME report.browser_sweep COMMAND ${browser} ${out}/sweep_run/report.html --screenshot ${out}/screenshots/sweep.png
+         --expect-sections experiment,brf,energy --forbid-sections pictures,scene,solvers
+         --expect-chart sweep-brf-0=2,6 --expect-chart sweep-brf-1=2,4 --expect-chart sweep-energy-0=4,12
+         --expect-chart sweep-energy-1=4,8 --switch sweep-brf-0-view --switch sweep-brf-0-axis-1
+         --switch sweep-brf-1-axis-0 --switch sweep-energy-1-axis-0)
+file(COPY ${here}/sweep_zipped DESTINATION ${out})
+add_test(NAME report.write_sweep_zipped COMMAND sylva_cli report ${out}/sweep_zipped)
+set_tests_properties(report.write_sweep_zipped PROPERTIES FIXTURES_SETUP report_sweep_zipped
+  PASS_REGULAR_EXPRESSION "^wrote .*sweep_zipped/report.html \\([0-9.]+ MB\\) in")
+add_test(NAME report.browser_sweep_zipped COMMAND ${browser} ${out}/sweep_zipped/report.html
+         --screenshot ${out}/screenshots/sweep_zipped.png --expect-sections experiment,brf,energy --forbid-sections pictures,scene
+         --expect-chart sweep-brf-0=3,9 --expect-chart sweep-brf-1=3,6 --expect-chart sweep-energy-0=6,18
+         --expect-chart sweep-energy-1=6,12 --switch sweep-brf-0-view --switch sweep-brf-1-axis-0 --switch sweep-energy-0-axis-1)
+
 set_tests_properties(report.browser_plane PROPERTIES FIXTURES_REQUIRED report_plane)
+set_tests_properties(report.browser_sweep PROPERTIES FIXTURES_REQUIRED report_sweep)
+set_tests_properties(report.browser_sweep_zipped PROPERTIES FIXTURES_REQUIRED report_sweep_zipped)
 set_tests_properties(report.browser_hemisphere PROPERTIES FIXTURES_REQUIRED report_hemisphere)
 set_tests_properties(report.browser_compare PROPERTIES FIXTURES_REQUIRED report_compare)
-set_tests_properties(report.browser_plane report.browser_hemisphere report.browser_compare PROPERTIES
+set_tests_properties(report.browser_plane report.browser_hemisphere report.browser_compare report.browser_sweep
+  report.browser_sweep_zipped PROPERTIES
   PASS_REGULAR_EXPRESSION "1 passed, 0 failed" TIMEOUT 60)
 
 # Folders that are not run folders, and bad files in one: the message names the folder or file, exit code 1.
@@ -54,5 +80,9 @@ sylva_bad_report(not_a_run ${out}/bad/not_a_run
 sylva_bad_report(malformed_csv ${out}/bad/malformed_csv "sylva: error: .*/malformed_csv/brf.csv:3: column 'brf' = 'x' is not a number")
 sylva_bad_report(truncated_ply ${out}/bad/truncated_ply
   "sylva: error: .*/truncated_ply/scene.ply: truncated: the header announces 3 vertices and 1 faces, at least 59 bytes, but 56 bytes follow it")
-add_test(NAME report.bad.sweep COMMAND sylva_cli -q run ${PROJECT_SOURCE_DIR}/tests/cli/long_sweep.yaml -o ${out}/sweep --report)
-set_tests_properties(report.bad.sweep PROPERTIES PASS_REGULAR_EXPRESSION "sylva: error: .*long_sweep.yaml: --report: a sweep's folder has no report yet")
+sylva_bad_report(sweep_axes ${out}/bad/sweep_axes
+  "sylva: error: .*/sweep_axes/brf.csv:1: column 2 is 'sun.zenith' where 'band' follows run.json's 1 swept keys \\(is it a swept key that run.json does not list\\?\\)")
+# `sylva run --report` on a sweep writes the sweep's page after its tables.
+add_test(NAME report.run_sweep_with_report
+         COMMAND sylva_cli -q run ${CMAKE_CURRENT_SOURCE_DIR}/sweep.yaml -o ${out}/sweep_with_report --force --report)
+set_tests_properties(report.run_sweep_with_report PROPERTIES PASS_REGULAR_EXPRESSION "sweep: 6 runs.*wrote .*sweep_with_report/report.html")

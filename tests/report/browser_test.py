@@ -7,7 +7,12 @@ standard library only), and stops it. Fails when the page logs a console error o
 asks for anything that is not in the file, draws no charts, leaves an expected section out, or (with
 --expect-scene) leaves the 3D view's canvas blank. Keeps a screenshot of the whole page.
 
-Usage: browser_test.py REPORT.html --screenshot OUT.png [--expect-sections a,b] [--expect-scene]
+With --expect-chart ID=CURVES,POINTS the chart in the element #ID must have that many curves (lines) and
+points; with --switch SELECT_ID the page's <select> #SELECT_ID is set to its next choice, and the chart beside
+it (in the same .sweep-chart) must change, keep the counts of its --expect-chart, and log no error.
+
+Usage: browser_test.py REPORT.html --screenshot OUT.png [--expect-sections a,b] [--forbid-sections c,d]
+                       [--expect-scene] [--expect-chart ID=CURVES,POINTS ...] [--switch SELECT_ID ...]
                        [--clip SELECTOR --clip-screenshot OUT.png] [--chromium PATH] [--timeout S]
 """
 
@@ -292,6 +297,75 @@ def click_scene(tools):
     return [] if text.startswith("patch ") else ["a click on a drawn patch of the 3D view did not show its values"]
 
 
+# The curves and points of the chart in #ID, and its markup (to see it change).
+CHART_JS = r"""
+((id) => {
+  const box = document.getElementById(id), g = box && box.querySelector('svg.chart');
+  if (!g) return null;
+  return {curves: g.querySelectorAll('path.series').length, points: g.querySelectorAll('circle.point').length,
+          markup: g.outerHTML};
+})
+"""
+
+# Sets the select #ID to its next choice as a person would (a change event); returns its chart's id and the
+# choices before and after.
+SWITCH_JS = r"""
+((id) => {
+  const s = document.getElementById(id);
+  if (!s) return null;
+  const box = s.closest('.sweep-chart'), before = s.options[s.selectedIndex].text;
+  s.selectedIndex = (s.selectedIndex + 1) % s.options.length;
+  s.dispatchEvent(new Event('change', {bubbles: true}));
+  return {chart: box ? box.id : null, before: before, after: s.options[s.selectedIndex].text};
+})
+"""
+
+
+def chart_of(tools, chart_id):
+    return tools.evaluate(f"{CHART_JS}({json.dumps(chart_id)})")
+
+
+def check_charts(tools, args):
+    """The charts named by --expect-chart have their curves and points, and each --switch redraws its chart."""
+    expected, failures = {}, []
+    for spec in args.expect_chart:
+        chart_id, _, counts = spec.partition("=")
+        curves, _, points = counts.partition(",")
+        expected[chart_id] = (int(curves), int(points))
+    def counts_fail(chart_id, c, when):
+        want = expected.get(chart_id)
+        if c is None:
+            return [f"no chart in #{chart_id} {when}"]
+        if want and (c["curves"], c["points"]) != want:
+            return [f"chart #{chart_id} {when} has {c['curves']} curves and {c['points']} points, expected {want[0]} and {want[1]}"]
+        return []
+    for chart_id in expected:
+        c = chart_of(tools, chart_id)
+        failures += counts_fail(chart_id, c, "as drawn")
+        if c:
+            print(f"browser_test: chart #{chart_id}: {c['curves']} curves, {c['points']} points")
+    for select_id in args.switch:
+        errors_before = len(problems_in(tools.events))
+        box = tools.evaluate(f"(() => {{ const s = document.getElementById({json.dumps(select_id)}); "
+                             "const b = s && s.closest('.sweep-chart'); return b ? b.id : null; })()")
+        if not box:
+            failures.append(f"no <select> #{select_id} beside a chart")
+            continue
+        before = chart_of(tools, box)
+        switched = tools.evaluate(f"{SWITCH_JS}({json.dumps(select_id)})")
+        time.sleep(0.1)
+        after = chart_of(tools, box)
+        failures += counts_fail(box, after, f"after #{select_id} changed")
+        if before and after and before["markup"] == after["markup"]:
+            failures.append(f"chart #{box} did not change when #{select_id} went from '{switched['before']}' to '{switched['after']}'")
+        elif after:
+            print(f"browser_test: #{select_id} '{switched['before']}' -> '{switched['after']}': chart #{box} redrawn, "
+                  f"{after['curves']} curves, {after['points']} points")
+        if len(problems_in(tools.events)) > errors_before:
+            failures.append(f"changing #{select_id} logged an error")
+    return failures
+
+
 def check_report(tools, args, url):
     deadline = time.time() + args.timeout
     for domain in ("Runtime", "Log", "Network", "Page"):
@@ -320,6 +394,10 @@ def check_report(tools, args, url):
     for s in filter(None, args.expect_sections.split(",")):
         if s not in result["sections"]:
             failures.append(f"section '{s}' is missing (the page has {', '.join(result['sections'])})")
+    for s in filter(None, args.forbid_sections.split(",")):
+        if s in result["sections"]:
+            failures.append(f"section '{s}' should not be there (the page has {', '.join(result['sections'])})")
+    failures += check_charts(tools, args)
     if args.expect_scene:
         c = result["canvas"]
         if result["scene"] != "drawn" or not c:
@@ -344,7 +422,12 @@ def main():
     ap.add_argument("report")
     ap.add_argument("--screenshot", required=True, help="PNG of the whole page, kept as the test's artefact")
     ap.add_argument("--expect-sections", default="", help="comma-separated section ids the page must have")
+    ap.add_argument("--forbid-sections", default="", help="comma-separated section ids the page must not have")
     ap.add_argument("--expect-scene", action="store_true", help="the 3D view must be drawn, not blank")
+    ap.add_argument("--expect-chart", action="append", default=[], metavar="ID=CURVES,POINTS",
+                    help="the chart in #ID has that many curves and points")
+    ap.add_argument("--switch", action="append", default=[], metavar="SELECT_ID",
+                    help="set the <select> #SELECT_ID to its next choice: its chart must change")
     ap.add_argument("--clip", help="CSS selector of an element to screenshot on its own")
     ap.add_argument("--clip-screenshot", help="where that screenshot goes")
     ap.add_argument("--chromium", default="/usr/bin/chromium")

@@ -15,6 +15,8 @@ add_library(sylva_report
   csv_table.cpp
   ply_reader.cpp
   scene_view.cpp
+  sweep_folder.cpp
+  sweep_page.cpp
   run_folder.cpp
   report.cpp
   ${report_assets_header}

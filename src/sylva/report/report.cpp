@@ -14,6 +14,7 @@
 #include <sylva/report/report.hpp>
 #include <sylva/report/run_folder.hpp>
 #include <sylva/report/scene_view.hpp>
+#include <sylva/report/sweep_page.hpp>
 #include <sylva/version_info.hpp>
 
 namespace sylva {
@@ -72,6 +73,30 @@ json scene_json(const SceneView& v, std::size_t budget) {
             {"quantities", std::move(q)}};
   if (v.tile) j["tile"] = *v.tile;
   return j;
+}
+
+// The sweep's axes and, per table, each row's index along each of them (sweep_page.hpp); the page filters
+// the rows by these.
+json sweep_json(const RunFolder& f) {
+  const SweepPage page = make_sweep_page(f);
+  json axes = json::array();
+  for (const SweepAxisView& a : page.axes) {
+    json x = json::array();
+    for (double v : a.x) x.push_back(v);
+    axes.push_back({{"name", a.name},
+                    {"keys", a.keys},
+                    {"label", a.label},
+                    {"values", a.value_labels},
+                    {"x", a.x.empty() ? json() : std::move(x)},
+                    {"x_key", a.x_key}});
+  }
+  json rows = json::object();
+  for (const auto& [stem, coords] : f.sweep->coordinates) rows[stem] = coords;
+  return {{"axes", std::move(axes)},
+          {"combinations", f.sweep->combinations},
+          {"ground", page.ground},
+          {"canopy", page.canopy},
+          {"rows", std::move(rows)}};
 }
 
 std::string read_text(const fs::path& path) {
@@ -159,7 +184,7 @@ std::string assemble(const std::string& title, const json& data, const Three& th
       "<noscript><p>This report draws its tables, charts and 3D view with JavaScript: allow scripts to see them."
       "</p></noscript>\n<main id=\"report\"></main>\n";
   html += "<script type=\"application/json\" id=\"sylva-data\">" + payload + "</script>\n";
-  if (three.missing.empty()) {
+  if (!three.three.empty() && !three.controls.empty()) {
     html += "<script>\n" + script_safe(three.three) + "\n</script>\n";
     html += "<script>\n" + script_safe(three.controls) + "\n</script>\n";
   }
@@ -183,7 +208,7 @@ ReportResult write_report(const fs::path& dir, const ReportOptions& options) {
   res.path = dir / "report.html";
   const json run = folder.run_json.empty() ? json() : json::parse(folder.run_json);
   json data = {{"title", page_title(folder, run)},
-               {"kind", folder.run_json.empty() ? "comparison" : "run"},
+               {"kind", folder.run_json.empty() ? "comparison" : folder.sweep ? "sweep" : "run"},
                {"folder", fs::absolute(dir).lexically_normal().string()},
                {"written_by", fmt::format("sylva {} (git {})", SYLVA_VERSION_STRING, SYLVA_GIT_REVISION)},
                {"written_at", utc_now()},
@@ -198,17 +223,19 @@ ReportResult write_report(const fs::path& dir, const ReportOptions& options) {
                         {"height", p.height},
                         {"src", "data:image/png;base64," + base64_encode(p.png.data(), p.png.size())}});
   data["pictures"] = std::move(pictures);
+  if (folder.sweep) data["sweep"] = sweep_json(folder);
 
   if (folder.scene_ply) {
     const SceneView view = make_scene_view(read_patch_ply(*folder.scene_ply), {.max_patches = options.max_patches});
     res.patches_total = view.patches_total;
     res.patches_shown = view.patches_shown();
     data["scene"] = scene_json(view, options.max_patches);
-  } else if (!folder.run_json.empty()) {
+  } else if (!folder.run_json.empty() && !folder.sweep) {  // a sweep writes no scene.ply
     data["scene"] = {{"absent", "the folder has no scene.ply"}};
     res.notes.push_back("no scene.ply: the report has no 3D view");
   }
-  const Three three = read_three(options.three_js_dir);
+  // three.js only for a 3D view: a sweep's or a comparison's page has none.
+  const Three three = folder.scene_ply ? read_three(options.three_js_dir) : Three{};
   if (!three.missing.empty()) {
     data["three_missing"] = three.missing;
     if (folder.scene_ply)

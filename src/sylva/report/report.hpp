@@ -3,9 +3,10 @@
 // in a browser. It shows the experiment (inputs, version, seed, timings), the scene's pictures, the BRF
 // against view zenith per band with standard errors (polar maps for hemisphere runs), the energy budget,
 // the photon/radiosity comparison when both ran, the normal difference of a `sylva compare` folder, and an
-// interactive 3D view of scene.ply coloured by a per-patch quantity. The data, the pictures (as data URIs),
-// three.js (from Debian's libjs-three, read when the report is written) and the page's own script are all
-// inlined; the page loads nothing. docs/report.md.
+// interactive 3D view of scene.ply coloured by a per-patch quantity; for a sweep's folder, the BRF, the
+// canopy's absorption and the albedo against each swept parameter (sweep_page.hpp). The data, the pictures
+// (as data URIs), three.js (from Debian's libjs-three, read when the report is written, for a 3D view) and
+// the page's own script are all inlined; the page loads nothing. docs/report.md.
 
 #include <cstdint>
 #include <filesystem>

@@ -92,6 +92,25 @@
     return BAND_COLOURS[String(name).toLowerCase()] || PALETTE[(index + 4) % PALETTE.length];
   }
 
+  // One colour per band, none shared: a band's own colour when it has one (red, nir, ...), then the palette's
+  // colours that are unlike those taken (grey is kept for line-style keys); past the palette, hues evenly
+  // around the wheel for every band, in order.
+  function band_colours(bands) {
+    const rgb = (h) => [1, 3, 5].map((i) => parseInt(h.substr(i, 2), 16));
+    const near = (a, b) => Math.hypot(...rgb(a).map((v, k) => v - rgb(b)[k])) < 70;
+    const out = {}, taken = [];
+    for (const b of bands) {
+      const c = BAND_COLOURS[String(b).toLowerCase()];
+      if (c && !taken.some((t) => near(t, c))) { out[b] = c; taken.push(c); }
+    }
+    const free = PALETTE.filter((c) => c !== '#7f7f7f' && !taken.some((t) => near(t, c)));
+    const rest = bands.filter((b) => !out[b]);
+    if (rest.length > free.length)
+      return Object.fromEntries(bands.map((b, i) => [b, `hsl(${Math.round(360 * i / bands.length)}, 70%, ${i % 2 ? 32 : 46}%)`]));
+    rest.forEach((b, i) => { out[b] = free[i]; });
+    return out;
+  }
+
   function component_colour(name, index) {
     const n = String(name).toLowerCase();
     if (/soil|ground/.test(n)) return '#9c7a54';
@@ -163,27 +182,47 @@
       s.label)));
   }
 
+  // A title in lines of at most `width` characters, broken between words (a word longer stays whole).
+  function wrap(text, width) {
+    const lines = [''];
+    for (const word of String(text).split(' ')) {
+      const last = lines[lines.length - 1];
+      if (last && last.length + 1 + word.length > width) lines.push(word);
+      else lines[lines.length - 1] = last ? last + ' ' + word : word;
+    }
+    return lines;
+  }
+
   // A chart of series of points {x, y, e (1 standard error in y, optional), tip}. spec: title, x_label,
   // y_label, series [{label, colour, dash, line (false: points only)}], marker {x, label}, zero (a y = 0
-  // line), diagonal (y = x), width, height.
+  // line), diagonal (y = x), width, height; x_ticks [{x, label}] in place of numbered ticks (a categorical
+  // axis: long labels are slanted, and cut at 28 characters); legend [{label, colour, dash, line}] in place
+  // of the series' own.
   function line_chart(spec) {
-    const W = spec.width || 660, H = spec.height || 360, m = {l: 66, r: 18, t: 30, b: 48};
+    const slant = spec.x_ticks && spec.x_ticks.some((t) => t.label.length * 6.5 > 560 / spec.x_ticks.length);
+    const longest = spec.x_ticks ? Math.min(28, Math.max(...spec.x_ticks.map((t) => t.label.length))) : 0;
+    const W = spec.width || 660, title = wrap(spec.title, Math.floor((W - 70) / 7.4));
+    const m = {l: 66, r: 18, t: 30 + 16 * (title.length - 1), b: slant ? 40 + Math.round(longest * 4.6) : 48};
+    const H = (spec.height || 360) + m.b - 48 + m.t - 30;
     const pts = spec.series.flatMap((s) => s.points);
     const xs = pts.map((p) => p.x), ys = pts.flatMap((p) => [p.y - (p.e || 0), p.y + (p.e || 0)]);
     if (spec.zero) ys.push(0);
     if (spec.marker) xs.push(spec.marker.x);
     let [x0, x1] = extent(xs, 0.03), [y0, y1] = extent(ys, 0.06);
+    if (spec.x_ticks) [x0, x1] = [Math.min(...spec.x_ticks.map((t) => t.x)) - 0.5, Math.max(...spec.x_ticks.map((t) => t.x)) + 0.5];
     if (spec.diagonal) { x0 = y0 = Math.min(x0, y0); x1 = y1 = Math.max(x1, y1); }
     const X = (x) => m.l + (x - x0) / (x1 - x0) * (W - m.l - m.r), Y = (y) => H - m.b - (y - y0) / (y1 - y0) * (H - m.t - m.b);
     const g = svg('svg', {viewBox: `0 0 ${W} ${H}`, class: 'chart', role: 'img', 'aria-label': spec.title});
-    g.append(svg('text', {x: m.l, y: 18, class: 'title'}, spec.title));
+    title.forEach((line, i) => g.append(svg('text', {x: m.l, y: 18 + 16 * i, class: 'title'}, line)));
     for (const t of ticks(y0, y1, 6)) {
       g.append(svg('line', {x1: m.l, x2: W - m.r, y1: Y(t), y2: Y(t), class: 'grid'}));
       g.append(svg('text', {x: m.l - 6, y: Y(t) + 4, class: 'tick', 'text-anchor': 'end'}, num(t)));
     }
-    for (const t of ticks(x0, x1, 8)) {
-      g.append(svg('line', {x1: X(t), x2: X(t), y1: m.t, y2: H - m.b, class: 'grid'}));
-      g.append(svg('text', {x: X(t), y: H - m.b + 16, class: 'tick', 'text-anchor': 'middle'}, num(t)));
+    for (const t of spec.x_ticks || ticks(x0, x1, 8).map((v) => ({x: v, label: num(v)}))) {
+      const label = t.label.length > 28 ? t.label.slice(0, 27) + '\u2026' : t.label, y = H - m.b + 16;
+      g.append(svg('line', {x1: X(t.x), x2: X(t.x), y1: m.t, y2: H - m.b, class: 'grid'}));
+      g.append(svg('text', {x: X(t.x), y: y, class: 'tick', 'text-anchor': slant ? 'end' : 'middle',
+        transform: slant ? `rotate(-35 ${X(t.x)} ${y})` : null}, label, label !== t.label ? svg('title', {}, t.label) : null));
     }
     g.append(svg('rect', {x: m.l, y: m.t, width: W - m.l - m.r, height: H - m.t - m.b, class: 'frame'}));
     g.append(svg('text', {x: (m.l + W - m.r) / 2, y: H - 8, class: 'label', 'text-anchor': 'middle'}, spec.x_label));
@@ -197,7 +236,7 @@
     }
     for (const s of spec.series) draw_series(g, s, X, Y);
     status.charts += 1;
-    return el('figure', {class: 'chart'}, g, legend(spec.series));
+    return el('figure', {class: 'chart'}, g, legend(spec.legend || spec.series));
   }
 
   function draw_series(g, s, X, Y) {
@@ -361,6 +400,7 @@
       s.append(el('h3', {}, 'Timings'), html_table(Object.keys(t), [Object.values(t).map(seconds)]));
     }
     if (sc.notes && sc.notes.length) s.append(el('h3', {}, 'Scene notes'), el('ul', {}, sc.notes.map((n) => el('li', {}, n))));
+    if (data.sweep) s.append(el('h3', {}, 'Sweep'), ...sweep_summary());
     if (x.text) s.append(el('details', {open: true}, el('summary', {}, 'Inputs: ' + (x.file || 'experiment file')), el('pre', {class: 'inputs'}, x.text)));
     if (run.files) s.append(el('p', {class: 'note'}, 'Files the run wrote: ' + run.files.join(', ') + '.'));
     return s;
@@ -429,6 +469,7 @@
 
   function brf_section() {
     if (!tables.brf) return null;
+    if (sweep) return sweep_brf_section();
     const rows = records(tables.brf), layout = layout_of(tables.brf);
     const s = section('brf', reflectance, el('p', {}, layout === 'plane'
       ? `${reflectance} against the signed view zenith (> 0 on the sun\u2019s side, where the hotspot is), one line per band; ` +
@@ -470,6 +511,7 @@
 
   function energy_section() {
     if (!tables.energy && !tables.energy_photon) return null;
+    if (sweep && tables.energy) return sweep_energy_section();
     const s = section('energy', 'Energy budget', el('p', {}, 'Per band, as fractions of the flux entering the top of the ' +
       'canopy: the albedo (the part that leaves it upward) and the parts absorbed by each component, which sum with the ' +
       'albedo to 1. Lost, unconverged and closure are the remainders (fractions of the incident flux).'));
@@ -551,6 +593,156 @@
       s.append(polar_maps(rows, 'nd', 'nd_stderr', 'nd'));
     }
     s.append(data_table(tables.nd));
+    return s;
+  }
+
+  // ---------------------------------------------------------------- sweeps
+
+  // A sweep's folder (docs/report.md, "Sweeps"): data.sweep holds its axes (one per dimension: keys that
+  // vary together are one) and each table row's index along each; the charts show a quantity against one
+  // axis, at the view and the other axes' values chosen in <select> controls.
+  const sweep = data.sweep || null;
+
+  // The table's rows as records, each with its coordinates (_at) along the sweep's axes.
+  function sweep_records(stem) {
+    const at = sweep.rows[stem] || [];
+    return records(tables[stem]).map((r, i) => Object.assign(r, {_at: at[i]}));
+  }
+
+  // Reflectance of a sweep: run.json has no light record, so the file's sky says (a swept diffuse fraction too).
+  function sweep_reflectance() {
+    const text = ((run.experiment || {}).text || '').split('\n').map((l) => l.replace(/#.*/, '')).join('\n');
+    const fixed = /diffuse_fraction:\s*([-+0-9.eE]+)/.exec(text);
+    const swept = sweep.axes.flatMap((a, i) => a.keys.filter((k) => /diffuse_fraction$/.test(k))
+      .map((k) => sweep_axis_values(i, k))).flat();
+    return (fixed && Number(fixed[1]) > 0) || swept.some((v) => Number(v) > 0) ? 'HDRF' : 'BRF';
+  }
+
+  function sweep_axis_values(d, key) {
+    const a = sweep.axes[d], k = a.keys.indexOf(key);
+    return a.values.map((v) => (a.keys.length > 1 ? v.split(', ')[k] : v));
+  }
+
+  // Where a row sits on axis d's x: its number, or its index on a categorical axis.
+  function sweep_x(d, i) { return sweep.axes[d].x ? sweep.axes[d].x[i] : i; }
+
+  function sweep_x_ticks(d) {
+    const a = sweep.axes[d];
+    return a.x ? null : a.values.map((v, i) => ({x: i, label: v}));
+  }
+
+  function sweep_summary() {
+    const sw = run.sweep || {}, runs = run.runs || [];
+    const unconverged = runs.filter((r) => r.converged === false).length;
+    const rows = sweep.axes.map((a) => [a.name, a.keys.join(', '), String(a.values.length), a.values.join('; ')]);
+    return [key_values([
+      ['combinations', `${sweep.combinations} (${sweep.axes.map((a) => a.values.length).join(' \u00d7 ')})`],
+      ['scenes built', sw.scenes_built], ['solvers made', sw.solvers_made], ['time', seconds(sw.seconds)],
+      ['radiosity', runs.some((r) => r.converged !== undefined)
+        ? (unconverged ? `${unconverged} of ${runs.length} runs NOT converged` : `all ${runs.length} runs converged`) : null],
+    ]), el('h3', {}, 'Swept parameters'),
+    html_table(['dimension', 'keys (varying together)', 'count', 'values'], rows, 'data text'),
+    el('p', {class: 'note'}, 'A sweep\u2019s folder holds the tables of every combination; it has no pictures, ' +
+      'scene.ply or per-run plots, so the report has no such sections.')];
+  }
+
+  // A select of the values of axis e, and one of the views; their ids are what a test switches.
+  function sweep_select(id, label, options, chosen, redraw) {
+    const s = el('select', {id: id, onchange: redraw}, options.map(([value, text]) => el('option', {value: value}, text)));
+    s.value = chosen;
+    return [s, el('label', {}, label + ' ', s)];
+  }
+
+  // A chart against axis d that redraws when a select changes: selects for the view (when `views`) and for
+  // every other axis; draw(view, fixed) returns the chart.
+  function sweep_block(id, d, views, draw) {
+    const holder = el('div', {class: 'sweep-chart-box'}), selects = {}, controls = el('div', {class: 'controls'});
+    const redraw = () => {
+      const fixed = sweep.axes.map((a, e) => (e === d ? null : Number(selects[e].value)));
+      holder.replaceChildren(draw(selects.view ? selects.view.value : null, fixed));
+    };
+    if (views) {
+      const nadir = views.find((v) => v.vza === 0) || views[0];
+      const [s, l] = sweep_select(`${id}-view`, 'view', views.map((v) => [v.key, v.label]), nadir.key, redraw);
+      selects.view = s;
+      controls.append(l);
+    }
+    sweep.axes.forEach((a, e) => {
+      if (e === d) return;
+      const [s, l] = sweep_select(`${id}-axis-${e}`, a.keys.join(', '), a.values.map((v, i) => [String(i), v]), '0', redraw);
+      selects[e] = s;
+      controls.append(l);
+    });
+    const block = el('div', {class: 'sweep-chart', id: id}, controls, holder);
+    redraw();
+    return block;
+  }
+
+  function at_fixed(r, fixed) { return r._at && fixed.every((v, e) => v === null || r._at[e] === v); }
+
+  function fixed_text(fixed) {
+    return fixed.map((v, e) => (v === null ? null : `${sweep.axes[e].keys.join(', ')} = ${sweep.axes[e].values[v]}`))
+      .filter((t) => t).join('; ');
+  }
+
+  function sweep_brf_section() {
+    const rows = sweep_records('brf'), bands = bands_of(rows), colours = band_colours(bands), what = sweep_reflectance();
+    const views = unique(rows.map((r) => `${r.vza_deg}|${r.vaa_deg}`)).map((k) => {
+      const [vza, vaa] = k.split('|').map(Number);
+      return {key: k, vza: vza, vaa: vaa, label: `zenith ${num(vza)}\u00b0, azimuth ${num(vaa)}\u00b0`};
+    });
+    const s = section('brf', what, el('p', {}, `${what} against each swept parameter, one line per band, with \u00b11 ` +
+      'standard error bars, at the view and the values of the other parameters chosen above each chart. Hover a point ' +
+      'for its value.'));
+    sweep.axes.forEach((a, d) => s.append(el('h3', {}, `${what} against ${a.keys.join(', ')}`),
+      sweep_block(`sweep-brf-${d}`, d, views, (view, fixed) => {
+        const chosen = rows.filter((r) => `${r.vza_deg}|${r.vaa_deg}` === view && at_fixed(r, fixed));
+        const v = views.find((x) => x.key === view), others = fixed_text(fixed);
+        return line_chart({title: `${what}, view ${v.label}${others ? '; ' + others : ''}`, x_label: a.label,
+          y_label: what, x_ticks: sweep_x_ticks(d),
+          series: bands.map((b) => ({label: band_label(rows, b), colour: colours[b],
+            points: chosen.filter((r) => r.band === b).map((r) => ({x: sweep_x(d, r._at[d]), y: r.brf, e: r.stderr,
+              tip: `${b}, ${a.keys.join(', ')} = ${a.values[r._at[d]]}: ${what} ${num(r.brf)} \u00b1 ${num(r.stderr)}`}))}))});
+      })));
+    s.append(data_table(tables.brf));
+    return s;
+  }
+
+  // The canopy's absorbed fraction per row: the sum over the components that are not the ground, and the
+  // root sum of squares of their standard errors when the budget has them (correlations left out).
+  function canopy_absorbed(r) {
+    const v = sweep.canopy.reduce((sum, c) => sum + r['absorbed_' + c], 0);
+    const e = sweep.canopy.every((c) => r[`absorbed_${c}_stderr`] !== undefined)
+      ? Math.sqrt(sweep.canopy.reduce((sum, c) => sum + r[`absorbed_${c}_stderr`] ** 2, 0)) : 0;
+    return [v, e];
+  }
+
+  function sweep_energy_section() {
+    const rows = sweep_records('energy'), bands = bands_of(rows), colours = band_colours(bands);
+    const canopy = sweep.canopy.length ? sweep.canopy.join(' + ') : 'nothing';
+    const s = section('energy', 'Energy budget', el('p', {}, 'Per band, as fractions of the flux entering the top of the ' +
+      `canopy: the part the canopy absorbs (${canopy}: every component of energy.csv but the ground, ` +
+      `${sweep.ground ? sweep.ground : 'which the table does not name: none is taken as the ground'}) and the albedo (the ` +
+      'part that leaves upward), against each swept parameter at the values of the others chosen above each chart.'));
+    const styles = [{label: `absorbed by the canopy (${canopy})`, colour: '#7f7f7f'},
+      {label: 'albedo', colour: '#7f7f7f', dash: true}];
+    sweep.axes.forEach((a, d) => s.append(el('h3', {}, `Absorbed by the canopy and albedo against ${a.keys.join(', ')}`),
+      sweep_block(`sweep-energy-${d}`, d, null, (view, fixed) => {
+        const chosen = rows.filter((r) => at_fixed(r, fixed)), others = fixed_text(fixed);
+        const series = bands.flatMap((b) => {
+          const mine = chosen.filter((r) => r.band === b), where = (r) => `${b}, ${a.keys.join(', ')} = ${a.values[r._at[d]]}`;
+          return [{label: band_label(rows, b), colour: colours[b], points: mine.map((r) => {
+            const [v, e] = canopy_absorbed(r);
+            return {x: sweep_x(d, r._at[d]), y: v, e: e, tip: `${where(r)}: absorbed by the canopy ${num(v)}` + (e ? ` \u00b1 ${num(e)}` : '')};
+          })}, {label: band_label(rows, b) + ', albedo', colour: colours[b], dash: true, points: mine.map((r) => ({
+            x: sweep_x(d, r._at[d]), y: r.albedo, e: r.albedo_stderr || 0,
+            tip: `${where(r)}: albedo ${num(r.albedo)}` + (r.albedo_stderr !== undefined ? ` \u00b1 ${num(r.albedo_stderr)}` : '')}))}];
+        });
+        return line_chart({title: `Absorbed by the canopy (solid) and albedo (dashed)${others ? ', ' + others : ''}`,
+          x_label: a.label, y_label: 'fraction of the incident flux', x_ticks: sweep_x_ticks(d), zero: true, series: series,
+          legend: bands.map((b) => ({label: band_label(rows, b), colour: colours[b]})).concat(styles)});
+      })));
+    s.append(data_table(tables.energy));
     return s;
   }
 

@@ -21,7 +21,8 @@ std::vector<char> read_file(const fs::path& path) {
   return bytes;
 }
 
-void check_run_json(const fs::path& path, const std::string& text) {
+// Whether the run.json is a sweep's.
+bool check_run_json(const fs::path& path, const std::string& text) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -30,19 +31,17 @@ void check_run_json(const fs::path& path, const std::string& text) {
   }
   if (!j.is_object() || !j.contains("sylva"))
     throw InputError(fmt::format("{}: not a sylva run.json (no 'sylva' key at the top)", path.string()));
-  if (j.contains("sweep"))
-    throw InputError(
-        fmt::format("{}: the folder holds a sweep; sylva report covers single runs and the output of "
-                    "sylva compare",
-                    path.string()));
+  return j.contains("sweep");
 }
 
 // The tables a report reads, with their text and required columns, as the catalogue of a run folder's
-// files gives them (formats/outputs.hpp); patches.csv is not read (the 3D view reads scene.ply).
-void read_tables(const fs::path& dir, std::map<std::string, CsvTable>& tables) {
+// files gives them (formats/outputs.hpp); patches.csv is not read (the 3D view reads scene.ply). In a sweep's
+// folder every table starts with the swept keys' columns (text), which are checked and located.
+void read_tables(const fs::path& dir, std::map<std::string, CsvTable>& tables, std::optional<SweepFolder>& sweep) {
   for (const OutputFormat& f : output_formats()) {
     if (f.kind != OutputKind::table || f.per_patch) continue;
     std::vector<std::string_view> text, required;
+    if (sweep) text.assign(sweep->keys.begin(), sweep->keys.end());
     for (const ColumnFormat& c : f.columns) {
       if (c.text) text.push_back(c.name);
       if (c.required) required.push_back(c.name);
@@ -51,7 +50,11 @@ void read_tables(const fs::path& dir, std::map<std::string, CsvTable>& tables) {
     for (const std::string& s : {stem, stem + "_photon"}) {
       if (s != stem && !f.photon_twin) continue;
       const fs::path p = dir / (s + ".csv");
-      if (fs::is_regular_file(p)) tables.emplace(s, read_csv_table(p, text, required));
+      if (!fs::is_regular_file(p)) continue;
+      std::function<void(const CsvTable&)> header;
+      if (sweep) header = [&](const CsvTable& t) { check_sweep_header(*sweep, t, f.columns.front().name); };
+      const CsvTable& t = tables.emplace(s, read_csv_table(p, text, required, header)).first->second;
+      if (sweep) locate_sweep_rows(*sweep, s, t);
     }
   }
 }
@@ -104,9 +107,9 @@ RunFolder read_run_folder(const fs::path& dir) {
   if (run) {
     const std::vector<char> text = read_file(dir / "run.json");
     f.run_json.assign(text.begin(), text.end());
-    check_run_json(dir / "run.json", f.run_json);
+    if (check_run_json(dir / "run.json", f.run_json)) f.sweep = read_sweep_axes(dir / "run.json", f.run_json);
   }
-  read_tables(dir, f.tables);
+  read_tables(dir, f.tables, f.sweep);
   for (const fs::path& p : picture_files(dir)) f.pictures.push_back(read_picture(p));
   if (fs::is_regular_file(dir / "scene.ply")) f.scene_ply = dir / "scene.ply";
   return f;

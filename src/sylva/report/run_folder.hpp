@@ -1,7 +1,8 @@
 #pragma once
 // What a report shows, read from a folder: the output of `sylva run` (run.json, its tables, pictures and
-// scene.ply; docs/experiment.md) or of `sylva compare` (nd.csv). Every file but run.json (nd.csv for a
-// comparison) is optional: what is missing is a section the report leaves out.
+// scene.ply; docs/experiment.md), of a sweep's `sylva run` (run.json with a "sweep", brf.csv and energy.csv
+// with the swept keys' columns first; sweep_folder.hpp) or of `sylva compare` (nd.csv). Every file but
+// run.json (nd.csv for a comparison) is optional: what is missing is a section the report leaves out.
 
 #include <cstdint>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <sylva/report/csv_table.hpp>
+#include <sylva/report/sweep_folder.hpp>
 #include <vector>
 
 namespace sylva {
@@ -26,11 +28,13 @@ struct RunFolder {
   std::map<std::string, CsvTable> tables;
   std::vector<Picture> pictures;  // image_<n>_<band>.png by n, then scene.png and scene_top.png
   std::optional<std::filesystem::path> scene_ply;
+  std::optional<SweepFolder> sweep;  // a sweep's folder: its axes and where each table row sits among them
 };
 
 // Throws InputError naming the folder if it does not exist, is not a folder, or has neither run.json nor
-// nd.csv; naming the file if run.json is not a sylva run.json (or is a sweep's, which has no report yet), a
-// table is malformed (csv_table.hpp) or a picture is not a PNG. IoError if a file cannot be read.
+// nd.csv; naming the file if run.json is not a sylva run.json, a sweep's run.json or tables do not agree
+// (sweep_folder.hpp), a table is malformed (csv_table.hpp) or a picture is not a PNG. IoError if a file
+// cannot be read.
 RunFolder read_run_folder(const std::filesystem::path& dir);
 
 }  // namespace sylva

@@ -24,6 +24,17 @@ TEST(CsvTable, ReadsNumbersAndTextColumns) {
   EXPECT_FALSE(t.has_column("stderr"));
 }
 
+TEST(CsvTable, QuotedCellsAreReadWhole) {
+  const sylva::test::TempFolder dir;
+  const auto p = dir.write("brf.csv", "soil,band,brf\n\"[0.1, 0.5]\",red,0.03\n\"say \"\"hi\"\", x\",nir,\"0.5\"\n");
+  const CsvTable t = read_csv_table(p, {"soil", "band"}, {"brf"});
+  ASSERT_EQ(t.cells.size(), 2u);
+  EXPECT_EQ(t.cells[0][0], "[0.1, 0.5]");
+  EXPECT_EQ(t.cells[1][0], "say \"hi\", x");
+  EXPECT_DOUBLE_EQ(t.numbers[1][2], 0.5);
+  EXPECT_EQ(t.lines, (std::vector<int>{2, 3}));
+}
+
 TEST(CsvTable, BadTablesNameTheFileLineAndCell) {
   const sylva::test::TempFolder dir;
   const auto read = [&](const std::string& text) {
@@ -37,6 +48,8 @@ TEST(CsvTable, BadTablesNameTheFileLineAndCell) {
   EXPECT_EQ(read("band,brf\nred,\n"), f + ":2: column 'brf' = '' is not a number");
   EXPECT_EQ(read("band,albedo\nred,0.1\n"), f + ":1: no column 'brf' (the header is 'band,albedo')");
   EXPECT_EQ(read("band,brf\n"), f + ": a header but no rows");
+  EXPECT_EQ(read("band,brf\n\"red,0.1\n"), f + ":2: a quoted cell does not end with its closing quote");
+  EXPECT_EQ(read("band,brf\n\"red\"x,0.1\n"), f + ":2: a quoted cell does not end with its closing quote");
   EXPECT_EQ(error_of([&] { read_csv_table(dir.path() / "none.csv", {}, {}); }),
             "cannot open '" + (dir.path() / "none.csv").string() + "'");
 }

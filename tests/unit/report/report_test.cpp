@@ -81,3 +81,23 @@ TEST(Report, AMalformedSceneIsAnErrorAndLeavesNoReport) {
   EXPECT_EQ(error_of([&] { write_report(dir.path()); }).substr(0, f.size() + 12), f + ": truncated:");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "report.html"));
 }
+
+TEST(Report, ASweepsPageHoldsItsAxesAndRowsAndSaysNothingIsMissing) {
+  const sylva::test::TempFolder dir;
+  sylva::test::write_sweep(dir);
+  const ReportResult r = write_report(dir.path());
+  EXPECT_TRUE(r.notes.empty()) << "a sweep writes no scene.ply: nothing is missing";
+  EXPECT_EQ(r.patches_total, 0u);
+  const std::string html = test::read_text(r.path);
+  EXPECT_NE(html.find("<title>sylva report: lai sweep</title>"), std::string::npos);
+  EXPECT_NE(html.find(R"("kind":"sweep")"), std::string::npos);
+  EXPECT_EQ(html.find(R"("scene":)"), std::string::npos);
+  EXPECT_EQ(html.find("REVISION"), std::string::npos) << "no 3D view, no three.js";
+  EXPECT_NE(html.find(R"j("axes":[{"name":"scene.plants[0].lai","keys":["scene.plants[0].lai"],"label":)j"
+                      R"j("scene.plants[0].lai (m²/m²)","values":["0.5","2"],"x":[0.5,2.0],"x_key":"scene.plants[0].lai"})j"),
+            std::string::npos);
+  EXPECT_NE(html.find(R"("values":["[0.1, 0.5]","[0.2, 0.6]"],"x":null,"x_key":"")"), std::string::npos);
+  EXPECT_NE(html.find(R"("combinations":4,"ground":"soil","canopy":["leaf","bark"])"), std::string::npos);
+  EXPECT_NE(html.find(R"("energy":[[0,0],[0,0],[0,1],[0,1],[1,0],[1,0],[1,1],[1,1]])"), std::string::npos);
+  EXPECT_NE(html.find(R"(["0.5","[0.1, 0.5]","red",671.0,-30.0,0.0,0.05)"), std::string::npos);
+}

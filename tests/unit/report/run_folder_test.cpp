@@ -68,8 +68,7 @@ TEST(RunFolder, WhatIsNotARunFolderIsAnInputErrorNamingIt) {
   dir.write("run.json", "[1, 2]");
   EXPECT_EQ(read(dir.path()), d + "/run.json: not a sylva run.json (no 'sylva' key at the top)");
   dir.write("run.json", R"({"sylva": {}, "sweep": {}})");
-  EXPECT_EQ(read(dir.path()),
-            d + "/run.json: the folder holds a sweep; sylva report covers single runs and the output of sylva compare");
+  EXPECT_EQ(read(dir.path()), d + "/run.json: sweep.axes is missing or empty (a list of {key, values})");
   dir.write("run.json", run_json);
   dir.write("energy.csv", "band,wavelength_nm,incident_w,albedo\nred,671,1,0..5\n");
   EXPECT_EQ(read(dir.path()), d + "/energy.csv:2: column 'albedo' = '0..5' is not a number");

@@ -26,6 +26,8 @@ set(same_files brf.csv energy.csv patches.csv fractions.csv)
 sylva_mpi_test(same_radiosity 3 240 "identical: " same ${here}/radiosity.yaml --files ${same_files})
 sylva_mpi_test(same_both 3 240 "identical: " same ${here}/both.yaml --files ${same_files} brf_photon.csv energy_photon.csv)
 sylva_mpi_test(same_sweep 3 240 "identical: " same ${here}/sweep.yaml --files brf.csv energy.csv)
+# A sweep killed whole (a node lost) and resumed on another rank count: the uninterrupted sweep's files.
+sylva_mpi_test(resume_sweep 3 300 "resumed identical: " resume ${here}/resume_sweep.yaml --files brf.csv energy.csv)
 sylva_mpi_test(more_ranks_than_work 3 120 "identical: " same ${here}/tiny.yaml --ranks 3 --files ${same_files})
 
 # Failures end the whole job: a rank killed, mpirun interrupted, an input error (no hang, no file, no process).

@@ -10,6 +10,10 @@ session of its own so that a hang can be ended whole, and checks that no process
   kill EXPERIMENT                              SIGKILL of rank 1 in the middle of a 2-rank run
   sigint EXPERIMENT                            SIGINT to mpirun in the middle of a 2-rank run
   bad-input EXPERIMENT                         an input error on 2 ranks: exit code 1, rank 0's one message
+  resume SWEEP --files F...                    a sweep SIGKILLed whole (mpirun on 2 ranks, then a plain
+                                               process) after some combinations, resumed with --resume on
+                                               another rank count: the files of an uninterrupted run, byte
+                                               for byte
 
 Exit code 0 when the case passes, 1 when it fails, 77 (CTest's SKIP_RETURN_CODE) without OpenMPI's mpirun.
 The standard library only (the tests use /usr/bin/python3).
@@ -381,12 +385,72 @@ def case_bad_input(args):
     log(f"one message, exit code 1: {messages[0]}")
 
 
+def records_in(folder):
+    """The combinations a sweep's folder has recorded (experiment/run/sweep_record.hpp)."""
+    record = os.path.join(folder, "combinations")
+    if not os.path.isdir(record):
+        return 0
+    return sum(1 for f in os.listdir(record) if re.fullmatch(r"\d{6}\.json", f))
+
+
+def kill_after_first_record(cmd, folder, env):
+    """Starts the sweep, SIGKILLs its whole job as soon as one combination is recorded; the count recorded."""
+    proc = start(cmd, folder, env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + START_TIMEOUT_S
+    while records_in(folder) < 1:
+        if proc.poll() is not None:
+            raise Failure(f"{' '.join(cmd)}: ended (exit code {proc.returncode}) before it could be killed")
+        if time.monotonic() > deadline:
+            end_everything(proc, folder)
+            raise Failure(f"no combination recorded after {START_TIMEOUT_S} s")
+        time.sleep(0.02)
+    end_everything(proc, folder)  # SIGKILL of mpirun's session and of every rank: a node lost
+    check_no_process_left(folder, "the killed sweep")
+    return records_in(folder)
+
+
+def case_resume(args):
+    shutil.rmtree(args.out, ignore_errors=True)
+    os.makedirs(args.out)
+    whole = os.path.join(args.out, "whole")
+    rc, stdout, stderr, _ = run(sylva_command(args, args.experiment, whole), whole, environment())
+    if rc != 0:
+        raise Failure(f"the uninterrupted sweep: exit code {rc}\n{stderr}")
+    total = records_in(whole)
+    for killed_on, resumed_on in [(2, None), (None, 3)]:
+        name = f"killed_{killed_on or 'plain'}_resumed_{resumed_on or 'plain'}"
+        folder = os.path.join(args.out, name)
+        cmd = sylva_command(args, args.experiment, folder)
+        if killed_on:
+            cmd = mpirun_command(args.mpirun, killed_on) + cmd
+        done = kill_after_first_record(cmd, folder, environment(launched=killed_on is not None))
+        if done >= total:
+            raise Failure(f"{name}: all {total} combinations were recorded before the kill: nothing left to resume")
+        cmd = sylva_command(args, args.experiment, folder, quiet=False) + ["--resume"]
+        if resumed_on:
+            cmd = mpirun_command(args.mpirun, resumed_on) + cmd
+        rc, stdout, stderr, seconds = run(cmd, folder, environment(launched=resumed_on is not None))
+        if rc != 0:
+            raise Failure(f"{name}: the resumed sweep: exit code {rc}\n--- stdout\n{stdout}\n--- stderr\n{stderr}")
+        m = re.search(r"(\d+) runs \((\d+) from the folder's record\)", stdout)
+        if not m or int(m.group(2)) < done:
+            raise Failure(f"{name}: {done} combinations were recorded, the resumed sweep says:\n{stdout}")
+        for f in args.files:
+            with open(os.path.join(whole, f), "rb") as a, open(os.path.join(folder, f), "rb") as b:
+                if a.read() != b.read():
+                    diff = subprocess.run(["diff", os.path.join(whole, f), os.path.join(folder, f)],
+                                          capture_output=True, text=True).stdout
+                    raise Failure(f"{name}: {f} differs from the uninterrupted sweep's:\n{diff[:3000]}")
+        log(f"{name}: killed with {done} of {total} recorded, resumed in {seconds:.1f} s with {m.group(2)} from the record")
+    log(f"resumed identical: {', '.join(args.files)} of sweeps killed and resumed on other rank counts")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--sylva", required=True)
     p.add_argument("--mpirun", default="mpirun")
     p.add_argument("--out", required=True, help="a folder of this case alone (its path names its processes)")
-    p.add_argument("case", choices=["same", "kill", "sigint", "bad-input"])
+    p.add_argument("case", choices=["same", "kill", "sigint", "bad-input", "resume"])
     p.add_argument("experiment")
     p.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 3])
     p.add_argument("--files", nargs="+", default=["brf.csv", "energy.csv", "patches.csv", "fractions.csv"])
@@ -408,7 +472,8 @@ def main():
     signal.signal(signal.SIGTERM, on_signal)
     signal.signal(signal.SIGINT, on_signal)
     try:
-        {"same": case_same, "kill": case_kill, "sigint": case_sigint, "bad-input": case_bad_input}[args.case](args)
+        {"same": case_same, "kill": case_kill, "sigint": case_sigint, "bad-input": case_bad_input,
+         "resume": case_resume}[args.case](args)
     except Failure as e:
         log(f"FAIL: {e}")
         return 1

@@ -26,6 +26,7 @@ set_target_properties(sylva_python PROPERTIES OUTPUT_NAME _sylva LIBRARY_OUTPUT_
 set(python_files
   sylva/__init__.py
   sylva/_results.py
+  sylva/lut.py
   sylva/_sylva.pyi
   sylva/py.typed
 )

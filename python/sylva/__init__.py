@@ -76,6 +76,8 @@ from ._results import (
     _build,
 )
 
+from . import lut  # LUT retrieval from a sweep's Dataset (docs/lut.md)
+
 lsystem = _sylva.lsystem
 sys.modules[__name__ + ".lsystem"] = lsystem
 

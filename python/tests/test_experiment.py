@@ -196,4 +196,16 @@ def test_a_sweep_in_memory_is_one_dataset_with_a_dimension_per_key(small, tmp_pa
     with xr.open_dataset(tmp_path / "out" / "lut.nc") as f:
         disk = f.load()
     assert disk.drop_vars("seconds").equals(ds.drop_vars("seconds"))
+    # ... and brf.csv's numbers cell by cell (the table prints 6 decimals).
+    import csv
+    with open(tmp_path / "out" / "brf.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == disk["brf"].size
+    for row in rows:
+        i = [20.0, 40.0].index(float(row["sun.zenith"]))
+        j = ["[0.19, 0.56]", "[0.25, 0.6]"].index(row["materials.soil.reflectance"])
+        b = ["red", "nir"].index(row["band"])
+        v = [k for k in range(disk.sizes["view"]) if float(disk["vza"][k]) == float(row["vza_deg"])][0]
+        assert abs(float(row["brf"]) - float(disk["brf"][i, j, b, v])) <= 5e-7
+        assert abs(float(row["stderr"]) - float(disk["stderr"][i, j, b, v])) <= 5e-7
     assert set(disk.data_vars) >= {"brf", "stderr", "albedo", "absorbed", "absorbed_canopy", "transmitted", "seed"}

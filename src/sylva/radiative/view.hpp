@@ -15,6 +15,7 @@ struct ViewDirection {
   double vaa_deg = 0;  // the sensor's actual azimuth, [0, 360)
   double zenith_deg() const;  // |vza|
   Vec3 direction() const;     // unit, from the scene toward the sensor
+  bool operator==(const ViewDirection&) const = default;
 };
 
 // Views in a plane of azimuth `plane_azimuth_deg`, vza from `from` to `to` (inclusive) by `step`.

@@ -136,6 +136,82 @@ BrfView reduce_view(const ViewDirection& view, std::span<const Accum> batches, s
   return bv;
 }
 
+// The choices RadianceField::evaluate makes from the optics and the solution along a ray: which sides emit
+// and which transmit (per optics slot), which sides re-emit. A tape is valid for another call only if
+// they are the same.
+std::vector<std::uint8_t> choices_along_rays(const RadiativeScene& scene, const RadiativeSolution& sol) {
+  std::vector<std::uint8_t> out;
+  for (std::size_t slot = 0; slot < scene.optics_slots(); ++slot) {
+    const ComponentOptics& c = scene.slot_optics(slot);
+    std::uint8_t bits = std::uint8_t(c.emits(Side::back) ? 1 : 0);
+    for (int s = 0; s < 2; ++s)
+      for (double t : c.side(s ? Side::back : Side::front).transmittance)
+        if (t > 0) bits |= std::uint8_t(2 << s);
+    out.push_back(bits);
+  }
+  for (std::size_t side = 0; side < sol.re_emission.size(); ++side) out.push_back(sol.re_emits(side) ? 1 : 0);
+  return out;
+}
+
+}  // namespace
+
+struct BrfSensorPaths::State {
+  std::optional<RadiativeScene> scene;  // whose geometry the tapes follow
+  std::vector<ViewDirection> views;
+  BrfSensorOptions options;
+  std::size_t first_task = 0, replicates = 0;
+  std::vector<std::uint8_t> choices;
+  Vec3 sun;
+  std::vector<RayTape> tapes;  // this rank's tasks, from first_task
+  bool complete = false;       // every tape recorded whole (a call stopped half way leaves it false)
+
+  bool same_rays(const RadiativeScene& s, std::span<const ViewDirection> v, const BrfSensorOptions& o, std::size_t first,
+                 std::size_t reps, std::size_t mine) const {
+    return complete && scene && scene->shares_geometry(s) && std::equal(views.begin(), views.end(), v.begin(), v.end()) &&
+           options == o && first_task == first && replicates == reps && tapes.size() == mine;
+  }
+  std::size_t bytes() const {
+    std::size_t n = 0;
+    for (const RayTape& t : tapes) n += t.hits.capacity() * sizeof(RayTape::Met) + t.lit.capacity() + 4 * t.lit_hit.capacity();
+    return n;
+  }
+};
+
+BrfSensorPaths::BrfSensorPaths(std::size_t max_bytes) : m_max_bytes(max_bytes) {}
+BrfSensorPaths::~BrfSensorPaths() = default;
+std::size_t BrfSensorPaths::bytes() const { return m_state ? m_state->bytes() : 0; }
+
+namespace {
+
+// How this call uses the paths: play them back (the sun's shadow rays too, or those traced again), record
+// them, or neither (none given, or more hits than they may keep).
+std::optional<RayTape::Mode> tape_mode(BrfSensorPaths::State* st, std::size_t max_bytes, const RadiativeScene& scene,
+                                       const RadiativeSolution& sol, std::span<const ViewDirection> views,
+                                       const BrfSensorOptions& o, std::size_t first, std::size_t mine,
+                                       std::size_t replicates, std::uint64_t rays) {
+  if (!st) return std::nullopt;
+  const std::vector<std::uint8_t> choices = choices_along_rays(scene, sol);
+  const Vec3 sun = scene.light().sun_direction();
+  if (st->same_rays(scene, views, o, first, replicates, mine) && st->choices == choices) {
+    const bool sun_moved = !(st->sun.x == sun.x && st->sun.y == sun.y && st->sun.z == sun.z);
+    st->sun = sun;
+    return sun_moved ? RayTape::Mode::replay_hits : RayTape::Mode::replay;
+  }
+  // A view ray meets one point and its gather rays one each a side; each point is lit or not.
+  const std::uint64_t hits = rays * std::uint64_t(1 + 2 * std::max(0, o.gather_rays));
+  *st = BrfSensorPaths::State{};
+  if (hits * (sizeof(RayTape::Met) + 5) > max_bytes) return std::nullopt;
+  st->scene.emplace(scene);
+  st->views.assign(views.begin(), views.end());
+  st->options = o;
+  st->first_task = first;
+  st->replicates = replicates;
+  st->choices = choices;
+  st->sun = sun;
+  st->tapes.resize(mine);
+  return RayTape::Mode::record;
+}
+
 }  // namespace
 
 std::span<const Option<BrfSensorOptions>> sensor_options() {
@@ -167,7 +243,7 @@ void BrfSensorOptions::validate() const {
 
 std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSolution& sol,
                                  std::span<const ViewDirection> views, const BrfSensorOptions& o,
-                                 std::span<const RadiativeSolution> replicates) {
+                                 std::span<const RadiativeSolution> replicates, BrfSensorPaths* paths) {
   o.validate();
   const RadianceField field(scene, sol, o.gather_rays, replicates);
   const std::size_t nb = field.bands();
@@ -184,25 +260,38 @@ std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSol
   const std::size_t first = blocks.begin(ranks().rank()), mine = blocks.end(ranks().rank()) - first;
 
   // The rays this rank casts: whole stratification grids per batch, which may exceed rays_per_view.
-  Progress progress("BRF", std::uint64_t(mine) * std::uint64_t(nx) * std::uint64_t(ny), "rays");
+  const std::uint64_t rays = std::uint64_t(mine) * std::uint64_t(nx) * std::uint64_t(ny);
+  if (paths && !paths->m_state) paths->m_state = std::make_unique<BrfSensorPaths::State>();
+  BrfSensorPaths::State* st = paths ? paths->m_state.get() : nullptr;
+  const std::optional<RayTape::Mode> mode =
+      tape_mode(st, paths ? paths->m_max_bytes : 0, scene, sol, views, o, first, mine, replicates.size(), rays);
+  if (st) st->complete = false;  // until every tape is whole
+  Progress progress(mode && *mode != RayTape::Mode::record ? "BRF (rays played back)" : "BRF", rays, "rays");
   parallel_for_chunks(mine, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<Point2> pts(std::size_t(nx) * ny);
     std::vector<double> single(nb), multiple(nb), replicate_multiple(nb * replicates.size());
     for (std::size_t task = first + begin; task < first + end; ++task) {
+      RayTape* tape = mode ? &st->tapes[task - first] : nullptr;
+      if (tape) tape->rewind(*mode);
+      if (tape && *mode == RayTape::Mode::replay_hits) field.retrace_sun(*tape);
       const Vec3 v = views[task / o.batches].direction();
       const Frame vf = Frame::from_normal(v);
       Rng rng = Rng::for_task(o.seed ^ 0x62726673656e73ULL, task);
       stratified_2d(rng, nx, ny, pts);
       for (const Point2& u : pts) {
         const Ray ray = view_ray(o, tile, field.z_top(), v, vf, u);
-        add_sample(field.evaluate(ray, single, multiple, &rng, replicate_multiple), single, multiple, replicate_multiple,
-                   acc[task]);
+        add_sample(field.evaluate(ray, single, multiple, &rng, replicate_multiple, tape), single, multiple,
+                   replicate_multiple, acc[task]);
       }
       acc[task].rays = int(pts.size());
     }
     progress.add(std::uint64_t(end - begin) * pts.size());
   });
   progress.finish();  // this rank's rays, before it waits for the others
+  if (mode) {
+    st->complete = true;
+    if (*mode != RayTape::Mode::record) ++paths->m_replays;
+  }
   share_accums(acc, blocks, nb, replicates.size());
 
   std::vector<BrfView> out;

@@ -17,6 +17,8 @@
 // task's sums, so every rank returns the whole result, the same bits for any number of ranks.
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -53,12 +55,39 @@ struct BrfSensorOptions {
 // The user-settable options and their ranges: the `sensor:` section of an experiment (core/options.hpp).
 std::span<const Option<BrfSensorOptions>> sensor_options();
 
+// What the sensor traced for one geometry, views and options, kept from one compute_brf() to the next
+// (a sweep's combinations): every view ray's hits and its final-gather rays' (sensors/radiance.hpp,
+// RayTape). The next call on a scene of the same geometry, the same views and options, whose optics and
+// solution make the same choices along the rays (which sides emit and transmit, which re-emit), traces
+// nothing but the shadow rays toward the sun, and those only if the sun moved: the same bits as tracing
+// them again. Otherwise it traces and records anew. It keeps at most `max_bytes` (64 bytes a hit); a
+// sensor whose hits would take more is traced every time and keeps nothing.
+class BrfSensorPaths {
+ public:
+  explicit BrfSensorPaths(std::size_t max_bytes = std::size_t(1) << 30);
+  ~BrfSensorPaths();
+  BrfSensorPaths(const BrfSensorPaths&) = delete;
+  BrfSensorPaths& operator=(const BrfSensorPaths&) = delete;
+
+  std::size_t bytes() const;         // held now
+  std::size_t replays() const { return m_replays; }  // calls that traced no view ray
+
+  struct State;  // defined where the rays are traced
+
+ private:
+  friend std::vector<BrfView> compute_brf(const RadiativeScene&, const RadiativeSolution&, std::span<const ViewDirection>,
+                                          const BrfSensorOptions&, std::span<const RadiativeSolution>, BrfSensorPaths*);
+  std::unique_ptr<State> m_state;
+  std::size_t m_max_bytes, m_replays = 0;
+};
+
 // The BRF toward each view, from the radiance field of `solution` (any solver's). Shows progress (of
 // this rank's rays). Collective over the active ranks.
 // With `replicates` (independent solutions whose mean `solution` is), every band also carries each
-// replicate's multiple scattering along the same rays (BrfBand::replicate_multiple).
+// replicate's multiple scattering along the same rays (BrfBand::replicate_multiple). With `paths`, the
+// rays traced for an earlier call are played back where they are the same (BrfSensorPaths).
 std::vector<BrfView> compute_brf(const RadiativeScene& scene, const RadiativeSolution& solution,
                                  std::span<const ViewDirection> views, const BrfSensorOptions& options,
-                                 std::span<const RadiativeSolution> replicates = {});
+                                 std::span<const RadiativeSolution> replicates = {}, BrfSensorPaths* paths = nullptr);
 
 }  // namespace sylva

@@ -39,12 +39,75 @@ RadianceField::RadianceField(const RadiativeScene& scene, const RadiativeSolutio
   m_z_top = box.empty() ? 1.0 : box.hi.z + 1.0;
 }
 
-bool RadianceField::direct(const Hit& h, std::span<double> out) const {
+void RayTape::rewind(Mode m) {
+  mode = m;
+  next_hit = next_lit = 0;
+  if (m == Mode::record) {
+    hits.clear();
+    lit.clear();
+    lit_hit.clear();
+  }
+}
+
+void RadianceField::retrace_sun(RayTape& tape) const {
+  thread_local std::vector<Ray> rays;
+  thread_local std::vector<std::uint8_t> blocked;
+  thread_local std::vector<std::size_t> which;
+  rays.clear();
+  which.clear();
+  for (std::size_t i = 0; i < tape.lit.size(); ++i) {
+    const RayTape::Met& m = tape.hits[tape.lit_hit[i]];
+    tape.lit[i] = 0;
+    if (dot(m.normal, m_sun) == 0) continue;  // grazing: unlit, no ray (sun_reaches)
+    rays.push_back(Ray::leaving(SurfacePoint{m.point, m.normal, m.patch, m.triangle, m.image_dx, m.image_dy}, m_sun));
+    which.push_back(i);
+  }
+  blocked.assign(rays.size(), 0);
+  m_caster.occluded(rays, blocked);
+  for (std::size_t k = 0; k < which.size(); ++k) tape.lit[which[k]] = blocked[k] ? 0 : 1;
+  tape.rewind(RayTape::Mode::replay);
+}
+
+Hit RadianceField::trace(const Ray& ray, RayTape* tape) const {
+  if (tape && tape->mode != RayTape::Mode::record) {
+    SYLVA_CHECK(tape->next_hit < tape->hits.size(), "a ray tape of {} hits played past its end", tape->hits.size());
+    const RayTape::Met& m = tape->hits[tape->next_hit++];
+    Hit h;
+    h.kind = m.kind;
+    h.side = m.side;
+    h.image_dx = m.image_dx;
+    h.image_dy = m.image_dy;
+    h.patch = m.patch;
+    h.triangle = m.triangle;
+    h.point = m.point;
+    h.normal = m.normal;
+    return h;
+  }
+  const Hit h = m_caster.intersect(ray);
+  if (tape) tape->hits.push_back({h.kind, h.side, h.image_dx, h.image_dy, h.patch, h.triangle, h.point, h.normal});
+  return h;
+}
+
+bool RadianceField::sun_reaches(const Hit& h, double cn, RayTape* tape) const {
+  if (tape && tape->mode == RayTape::Mode::replay) {
+    SYLVA_CHECK(tape->next_lit < tape->lit.size(), "a ray tape of {} shadow rays played past its end", tape->lit.size());
+    return tape->lit[tape->next_lit++] != 0;
+  }
+  const bool lit = cn != 0 && !m_caster.occluded(Ray::leaving(h.surface_point(), m_sun));
+  if (tape && tape->mode == RayTape::Mode::record) {
+    tape->lit.push_back(lit);
+    tape->lit_hit.push_back(std::uint32_t(tape->hits.size() - 1));  // the hit just traced
+  }
+  SYLVA_CHECK(!tape || tape->mode == RayTape::Mode::record, "a tape whose sun moved is retraced before it is played");
+  return lit;
+}
+
+bool RadianceField::direct(const Hit& h, std::span<double> out, RayTape* tape) const {
   const ComponentOptics& c = m_scene.optics_of(h.patch);
   // The side seen is the side the ray arrived on; the sun lights it, or the other side.
   const double cn = dot(h.normal, m_sun);
   const bool sun_on_seen_side = h.side == Side::front ? cn > 0 : cn < 0;
-  const bool lit = cn != 0 && !m_caster.occluded(Ray::leaving(h.surface_point(), m_sun));
+  const bool lit = sun_reaches(h, cn, tape);
   const SideOptics& seen = c.side(h.side);
   const SideOptics& other = c.side(opposite(h.side));
   for (std::size_t b = 0; b < m_nb; ++b) {
@@ -59,7 +122,7 @@ void RadianceField::patch_multiple(const RadiativeSolution& s, std::size_t idx, 
 }
 
 void RadianceField::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std::span<double> hd,
-                           std::span<double> hd_reps) const {
+                           std::span<double> hd_reps, RayTape* tape) const {
   // Cosine-weighted directions: each ray's share of the irradiance is pi L / m = B / m for a Lambertian
   // side of exitance B, or E_sky / m for the isotropic sky (L = E_sky / pi). The light the sun scatters
   // once at the point a ray meets is that point's own (a shadow ray decides), not its patch's mean B1:
@@ -78,12 +141,12 @@ void RadianceField::gather(const SurfacePoint& sp, const Vec3& n, Rng& rng, std:
   };
   for (int k = 0; k < m_gather; ++k) {
     const Vec3 d = f.to_world(sample_cosine_hemisphere(rng.uniform(), rng.uniform()));
-    const Hit h = m_caster.intersect(Ray::leaving(sp, d));
+    const Hit h = trace(Ray::leaving(sp, d), tape);
     if (h.hit()) {
       const std::size_t idx = m_sol.at(h.patch, h.side, 0);
       const std::size_t s = m_sol.side(h.patch, h.side);
       const bool re_emits = m_sol.re_emits(s) || m_sol.re_emits(s ^ 1u);
-      if (!re_emits) direct(h, single);
+      if (!re_emits) direct(h, single, tape);
       add(hd, m_sol, idx, re_emits);
       for (std::size_t r = 0; r < m_reps.size(); ++r) add(hd_reps.subspan(r * m_nb, m_nb), m_reps[r], idx, re_emits);
     } else if (h.kind == HitKind::sky) {
@@ -109,7 +172,7 @@ void RadianceField::seen_mean(const RadiativeSolution& s, const Hit& h, std::spa
 }
 
 void RadianceField::gathered(const Hit& h, const ComponentOptics& c, Rng& rng, std::span<double> multiple,
-                             std::span<double> reps) const {
+                             std::span<double> reps, RayTape* tape) const {
   // B - B1 at the point: rho_s H_d(s) + tau H_d(-s), H_d the diffuse (sky and scattered) irradiance.
   const SurfacePoint sp = h.surface_point();
   const Vec3 n_seen = h.side == Side::front ? sp.normal : -sp.normal;
@@ -119,7 +182,7 @@ void RadianceField::gathered(const Hit& h, const ComponentOptics& c, Rng& rng, s
   const auto side = [&](const Vec3& n, const BandValues& coefficient, bool first) {
     hd.assign(m_nb, 0.0);
     hd_reps.assign(reps.size(), 0.0);
-    gather(sp, n, rng, hd, hd_reps);
+    gather(sp, n, rng, hd, hd_reps, tape);
     for (std::size_t b = 0; b < m_nb; ++b) multiple[b] = (first ? 0.0 : multiple[b]) + coefficient[b] * hd[b];
     for (std::size_t i = 0; i < reps.size(); ++i) reps[i] = (first ? 0.0 : reps[i]) + coefficient[i % m_nb] * hd_reps[i];
   };
@@ -130,11 +193,11 @@ void RadianceField::gathered(const Hit& h, const ComponentOptics& c, Rng& rng, s
 }
 
 RadianceSample RadianceField::evaluate(const Ray& ray, std::span<double> single, std::span<double> multiple, Rng* rng,
-                                       std::span<double> reps) const {
+                                       std::span<double> reps, RayTape* tape) const {
   SYLVA_CHECK(reps.size() == m_reps.size() * m_nb, "{} replicate values for {} replicates of {} bands", reps.size(),
               m_reps.size(), m_nb);
   RadianceSample out;
-  const Hit h = m_caster.intersect(ray);
+  const Hit h = trace(ray, tape);
   if (!h.hit()) {
     for (std::span<double> v : {single, multiple, reps}) std::fill(v.begin(), v.end(), 0.0);
     return out;
@@ -146,11 +209,11 @@ RadianceSample RadianceField::evaluate(const Ray& ray, std::span<double> single,
     for (std::span<double> v : {single, multiple, reps}) std::fill(v.begin(), v.end(), 0.0);
     return out;
   }
-  out.sunlit = direct(h, single);
+  out.sunlit = direct(h, single, tape);
   const std::size_t s_seen = m_sol.side(h.patch, h.side);
   const bool re_emits = m_sol.re_emits(s_seen) || m_sol.re_emits(s_seen ^ 1u);
   if (m_gather > 0 && rng && !re_emits) {
-    gathered(h, c, *rng, multiple, reps);
+    gathered(h, c, *rng, multiple, reps, tape);
     return out;
   }
   seen_mean(m_sol, h, single, re_emits, multiple);

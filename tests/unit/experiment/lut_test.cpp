@@ -13,6 +13,7 @@
 #include <sylva/experiment/output/lut_netcdf.hpp>
 #include <sylva/experiment/run/run.hpp>
 #include <sylva/experiment/run/sweep.hpp>
+#include <sylva/sensors/brf.hpp>
 
 #include "support/experiments.hpp"
 #include "support/nc_file.hpp"
@@ -221,4 +222,60 @@ TEST(Lut, NamesAreNetcdfNames) {
   EXPECT_EQ(lut_name("sun.zenith"), "sun_zenith");
   EXPECT_EQ(lut_name("seed"), "sweep_seed");
   EXPECT_EQ(lut_name("materials.leaf-1.spectrum"), "materials_leaf_1_spectrum");
+}
+
+// The sensor's kept rays played back give the bits of tracing them again: under other optics (nothing
+// traced), under another sun (the shadow rays traced again), and after a change of what the rays meet
+// (another transmittance of zero: recorded anew).
+TEST(SensorPaths, PlayedBackRaysGiveTheBitsOfTracingThemAgain) {
+  const Experiment x = parse_experiment(small, "x.yaml");
+  const auto solve = [&](const RadiativeScene& scene) {
+    Experiment y = parse_experiment(small, "x.yaml");
+    return make_solvers(y).front()->solve(scene, x.views);
+  };
+  const auto same = [](const std::vector<BrfView>& a, const std::vector<BrfView>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t v = 0; v < a.size(); ++v)
+      for (std::size_t band = 0; band < a[v].bands.size(); ++band)
+        if (a[v].bands[band].brf != b[v].bands[band].brf || a[v].bands[band].standard_error != b[v].bands[band].standard_error ||
+            a[v].bands[band].single_canopy != b[v].bands[band].single_canopy)
+          return false;
+    return true;
+  };
+  BrfSensorPaths paths;
+  const RadiativeSolution s0 = solve(x.world);
+  const std::vector<BrfView> first = compute_brf(x.world, s0, x.views, x.sensor, {}, &paths);
+  EXPECT_TRUE(same(first, compute_brf(x.world, s0, x.views, x.sensor)));
+  EXPECT_EQ(paths.replays(), 0u);
+  EXPECT_GT(paths.bytes(), 0u);
+  // Other optics, the same sun: played back whole.
+  OpticalTable brighter(x.bands);
+  brighter.add(ComponentOptics::two_sided("leaf", {0.09, 0.45}, {0.05, 0.40}));
+  brighter.add(ComponentOptics::ground("soil", {0.25, 0.6}));
+  Illumination light = x.world.light();
+  const RadiativeScene optics = x.world.with_sources(brighter, light);
+  const RadiativeSolution s1 = solve(optics);
+  EXPECT_TRUE(same(compute_brf(optics, s1, x.views, x.sensor, {}, &paths), compute_brf(optics, s1, x.views, x.sensor)));
+  EXPECT_EQ(paths.replays(), 1u);
+  // Another sun: the shadow rays traced again.
+  light.sun_zenith_deg = 50;
+  light.sun_azimuth_deg = 150;
+  const RadiativeScene sun = x.world.with_sources(brighter, light);
+  const RadiativeSolution s2 = solve(sun);
+  EXPECT_TRUE(same(compute_brf(sun, s2, x.views, x.sensor, {}, &paths), compute_brf(sun, s2, x.views, x.sensor)));
+  EXPECT_EQ(paths.replays(), 2u);
+  // Opaque leaves: the rays choose otherwise (no gather behind the leaf), so they are recorded anew.
+  OpticalTable opaque(x.bands);
+  opaque.add(ComponentOptics::opaque("leaf", {0.09, 0.45}));
+  opaque.add(ComponentOptics::ground("soil", {0.25, 0.6}));
+  const RadiativeScene dark = x.world.with_sources(opaque, light);
+  const RadiativeSolution s3 = solve(dark);
+  EXPECT_TRUE(same(compute_brf(dark, s3, x.views, x.sensor, {}, &paths), compute_brf(dark, s3, x.views, x.sensor)));
+  EXPECT_EQ(paths.replays(), 2u);
+  // Too little room: nothing kept, every call traced.
+  BrfSensorPaths none(1000);
+  compute_brf(x.world, s0, x.views, x.sensor, {}, &none);
+  compute_brf(x.world, s0, x.views, x.sensor, {}, &none);
+  EXPECT_EQ(none.replays(), 0u);
+  EXPECT_EQ(none.bytes(), 0u);
 }

@@ -43,7 +43,7 @@ const SolverRun* RunResult::photon() const {
   return nullptr;
 }
 
-SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene) {
+SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeScene& scene, BrfSensorPaths* paths) {
   const auto t0 = Clock::now();
   SolverRun run;
   run.solution = solver.solve(scene, x.views);
@@ -55,7 +55,7 @@ SolverRun solve_and_sense(Solver& solver, const Experiment& x, const RadiativeSc
   // One BRF with the whole sensor budget; over replicates, it also follows each replicate along the same
   // rays for the solution's noise.
   const auto t1 = Clock::now();
-  run.brf = compute_brf(scene, run.solution, x.views, x.sensor, solver.replicates());
+  run.brf = compute_brf(scene, run.solution, x.views, x.sensor, solver.replicates(), paths);
   if (!solver.replicates().empty()) add_solution_noise(run.brf);
   run.seconds_brf = since(t1);
   return run;

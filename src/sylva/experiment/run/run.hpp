@@ -54,8 +54,10 @@ struct RunResult {
 std::vector<std::unique_ptr<Solver>> make_solvers(const Experiment& experiment);
 
 // Solves the experiment's scene with `solver` and takes the BRF toward its views: the solver's own
-// estimates when it makes them, else the BRF sensor's over the solution's radiance field.
-SolverRun solve_and_sense(Solver& solver, const Experiment& experiment, const RadiativeScene& scene);
+// estimates when it makes them, else the BRF sensor's over the solution's radiance field, playing back the
+// rays of `paths` where they are the same (a sweep's combinations; sensors/brf.hpp, BrfSensorPaths).
+SolverRun solve_and_sense(Solver& solver, const Experiment& experiment, const RadiativeScene& scene,
+                          BrfSensorPaths* paths = nullptr);
 
 // Throws InputError if the folder exists and is not empty without `force`, LimitError before anything
 // is done if the run's memory estimate (experiment/run/estimate.hpp) exceeds the limit, and Cancelled when

@@ -13,6 +13,7 @@
 
 #include <sylva/core/distributed.hpp>
 #include <sylva/core/progress.hpp>
+#include <sylva/core/resources.hpp>
 #include <sylva/experiment/output/lut_netcdf.hpp>
 #include <sylva/experiment/output/tables.hpp>
 #include <sylva/experiment/run/estimate.hpp>
@@ -74,6 +75,15 @@ std::vector<std::size_t> execution_order(const SweepPlan& plan) {
   return order;
 }
 
+// What the sensor's kept rays may take: 1 GiB, and no more than a quarter of the memory cap or of the
+// memory available when the sweep starts.
+std::size_t sensor_paths_budget() {
+  std::uint64_t budget = std::uint64_t(1) << 30;
+  for (std::uint64_t limit : {memory_cap(), available_memory_bytes()})
+    if (limit > 0) budget = std::min(budget, limit / 4);
+  return std::size_t(budget);
+}
+
 // "combination k of N" lines with the elapsed and remaining time, on this process's share.
 class SweepProgress {
  public:
@@ -99,13 +109,15 @@ class SweepProgress {
 
 // Runs the combinations `order` on this rank alone, consecutive ones reusing what they share (sweep.hpp):
 // the world while building it would read the same values (BuildCache), the primary solver with its
-// geometry-only work while its options are the same. `done(i, experiment, run, seconds)` takes each.
+// geometry-only work while its options are the same, the sensor's rays while they are the same
+// (BrfSensorPaths). `done(i, experiment, run, seconds)` takes each.
 template <typename Done>
 void for_each_combination(const ExperimentSpec& base, const SweepPlan& plan, const std::vector<std::size_t>& order,
                           BuildCache& worlds, std::size_t& solvers_made, Done&& done) {
   const LocalRanks local;  // a combination's solver and sensor do not split again
   std::unique_ptr<Solver> solver;
   std::optional<SolverInputs> solver_inputs;
+  BrfSensorPaths paths(sensor_paths_budget());  // the sensor's rays, played back while they are the same
   SweepProgress progress(plan, order.size());
   for (std::size_t i : order) {
     const auto t0 = Clock::now();
@@ -123,7 +135,7 @@ void for_each_combination(const ExperimentSpec& base, const SweepPlan& plan, con
       ++solvers_made;
     }
     check_run_memory(x);  // each combination's estimate, before its work
-    SolverRun r = solve_and_sense(*solver, x, x.world);
+    SolverRun r = solve_and_sense(*solver, x, x.world, &paths);
     const double seconds = since(t0);
     progress.done(i, seconds);
     done(i, std::move(x), std::move(r), seconds);

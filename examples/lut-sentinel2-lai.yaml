@@ -5,8 +5,8 @@
 # The optics are the synthetic spectra of data/spectra/ (not measured: data/spectra/README.md); bark is a
 # constant 0.25. `sylva run examples/lut-sentinel2-lai.yaml -o OUT` writes OUT/lut.nc (docs/lut.md) besides
 # the sweep's brf.csv and energy.csv; python/sylva/lut.py inverts it.
-# Measured: `sylva run examples/lut-sentinel2-lai.yaml -o /tmp/lut` takes 39 s on 2 cores (76 s of CPU, 1.6 s a
-# combination; 140 MB peak), about 80 s when the 2 cores are shared with a compiler.
+# Measured: `sylva run examples/lut-sentinel2-lai.yaml -o /tmp/lut` takes 36 s on 2 cores (69 s of CPU, 1.5 s a
+# combination; 234 MB peak).
 seed: 1
 bands: {set: sentinel2a-msi, select: [B3, B4, B5, B8A, B11]}
 materials:

@@ -14,6 +14,6 @@ scene:
 sun: {zenith: 40, azimuth: 180}
 sky: {diffuse_fraction: 0.2}
 radiosity: {rays_per_side: 256, sun_samples: 256}
-sensor: {zenith: {from: -60, to: 60, step: 20}, rays: 65536}
+sensor: {zenith: {from: -60, to: 60, step: 20}, rays: 32768}
 sweep:
   sun.zenith: [10, 20, 30, 40, 50, 60]

@@ -56,10 +56,10 @@ void RadianceField::retrace_sun(RayTape& tape) const {
   rays.clear();
   which.clear();
   for (std::size_t i = 0; i < tape.lit.size(); ++i) {
-    const RayTape::Met& m = tape.hits[tape.lit_hit[i]];
+    const Hit h = tape.hits[tape.lit_hit[i]].hit();
     tape.lit[i] = 0;
-    if (dot(m.normal, m_sun) == 0) continue;  // grazing: unlit, no ray (sun_reaches)
-    rays.push_back(Ray::leaving(SurfacePoint{m.point, m.normal, m.patch, m.triangle, m.image_dx, m.image_dy}, m_sun));
+    if (dot(h.normal, m_sun) == 0) continue;  // grazing: unlit, no ray (sun_reaches)
+    rays.push_back(Ray::leaving(h.surface_point(), m_sun));
     which.push_back(i);
   }
   blocked.assign(rays.size(), 0);
@@ -71,20 +71,10 @@ void RadianceField::retrace_sun(RayTape& tape) const {
 Hit RadianceField::trace(const Ray& ray, RayTape* tape) const {
   if (tape && tape->mode != RayTape::Mode::record) {
     SYLVA_CHECK(tape->next_hit < tape->hits.size(), "a ray tape of {} hits played past its end", tape->hits.size());
-    const RayTape::Met& m = tape->hits[tape->next_hit++];
-    Hit h;
-    h.kind = m.kind;
-    h.side = m.side;
-    h.image_dx = m.image_dx;
-    h.image_dy = m.image_dy;
-    h.patch = m.patch;
-    h.triangle = m.triangle;
-    h.point = m.point;
-    h.normal = m.normal;
-    return h;
+    return tape->hits[tape->next_hit++].hit();
   }
   const Hit h = m_caster.intersect(ray);
-  if (tape) tape->hits.push_back({h.kind, h.side, h.image_dx, h.image_dy, h.patch, h.triangle, h.point, h.normal});
+  if (tape) tape->hits.push_back(RayTape::Met::of(h));
   return h;
 }
 

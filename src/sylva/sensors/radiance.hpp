@@ -32,6 +32,21 @@ struct RayTape {
     PatchId patch = no_patch;
     std::uint32_t triangle = no_index;
     Vec3 point, normal;
+
+    // What evaluate() reads of a hit (not its distance nor its wraps), and the hit again.
+    static Met of(const Hit& h) { return {h.kind, h.side, h.image_dx, h.image_dy, h.patch, h.triangle, h.point, h.normal}; }
+    Hit hit() const {
+      Hit h;
+      h.kind = kind;
+      h.side = side;
+      h.image_dx = image_dx;
+      h.image_dy = image_dy;
+      h.patch = patch;
+      h.triangle = triangle;
+      h.point = point;
+      h.normal = normal;
+      return h;
+    }
   };
   std::vector<Met> hits;
   std::vector<std::uint8_t> lit;

@@ -29,8 +29,8 @@ std::vector<double> numbers(const Json& a) {
   return v;
 }
 
-// The cell's members by name, for both directions.
-template <class F> void for_each_series(LutCell& c, F&& f) {
+// The cell's members by name, for both directions (Cell: LutCell or const LutCell).
+template <class Cell, class F> void for_each_series(Cell& c, F&& f) {
   f("wavelength", c.wavelength), f("vza", c.vza), f("vaa", c.vaa), f("brf", c.brf), f("stderr", c.brf_stderr);
   f("single_leaf", c.single_leaf), f("single_soil", c.single_soil), f("multiple", c.multiple);
   f("incident", c.incident), f("nominal_incident", c.nominal_incident), f("albedo", c.albedo), f("lost", c.lost);
@@ -76,7 +76,7 @@ std::string CombinationRecord::to_json() const {
   Json c;
   c["bands"] = cell.bands;
   c["components"] = cell.components;
-  for_each_series(const_cast<LutCell&>(cell), [&](const char* name, std::vector<double>& v) { c[name] = numbers(v); });
+  for_each_series(cell, [&](const char* name, const std::vector<double>& v) { c[name] = numbers(v); });
   c["seed"] = cell.seed;
   c["seconds"] = cell.seconds;
   j["cell"] = c;

@@ -16,6 +16,14 @@
 
 namespace sylva::cli {
 namespace {
+
+// What --force took away: an earlier run's files that this one did not write again.
+void print_removed(const std::vector<std::string>& removed, const std::string& out) {
+  if (removed.empty()) return;
+  std::string names;
+  for (const std::string& n : removed) names += (names.empty() ? "" : ", ") + n;
+  fmt::print("note: removed {} file{} an earlier run left in {}: {}\n", removed.size(), removed.size() == 1 ? "" : "s", out, names);
+}
 struct RunArgs {
   std::string file;
   std::string out;
@@ -50,6 +58,7 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
                   [&] { r = run_sweep(args->file, {args->out, args->force, std::nullopt, args->resume}); });
               fmt::print("sweep: {} runs ({} from the folder's record), {} scenes built, {} solvers made, {:.2f} s; wrote {} files in {}\n",
                          r.runs, r.resumed, r.scenes_built, r.solvers_made, r.seconds_total, r.files.size(), args->out);
+              print_removed(r.removed, args->out);
               if (args->report) print_report_result(write_report(args->out));
               return;
             }
@@ -86,6 +95,7 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
                        r.primary().seconds_brf, r.seconds_total);
             for (const std::string& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
             for (const std::string& s : r.skipped) fmt::print("note: {}\n", s);
+            print_removed(r.removed, args->out);
             std::optional<ReportResult> report;
             if (args->report) report = write_report(args->out);
             fmt::print("wrote {} files in {}\n", r.files.size() + (report ? 1 : 0), args->out);

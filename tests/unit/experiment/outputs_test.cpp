@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <sylva/experiment/experiment.hpp>
 #include <sylva/experiment/spec/outputs.hpp>
 #include <sylva/experiment/run/run.hpp>
+#include <sylva/experiment/run/sweep.hpp>
 #include <sylva/formats/outputs.hpp>
 
 #include "support/experiments.hpp"
@@ -130,4 +132,34 @@ TEST(OutputFormats, TheWritersWriteTheCataloguesColumns) {
   EXPECT_EQ(format_of_file("fractions_photon.csv"), nullptr);  // photons write no fractions
   EXPECT_EQ(format_of_file("notes.txt"), nullptr);
   fs::remove_all(out.parent_path());
+}
+
+// --force over an earlier run's folder: it ends holding the files of the run that wrote it, and what is not
+// sylva's is left (the stale brf.csv, scene.ply and plots beside a new brf.nc were a report of two runs).
+TEST(Outputs, AFolderWrittenOverHoldsTheFilesOfTheRunThatWroteItAlone) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::fresh_temp_dir("outputs_stale");
+  const Experiment x = parse_experiment(test::small_canopy_yaml, "x.yaml");
+  const auto names = [&] {
+    std::vector<std::string> v;
+    for (const auto& e : fs::directory_iterator(dir / "out")) v.push_back(e.path().filename().string());
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  run_experiment(x, {dir / "out", false});
+  std::ofstream(dir / "out" / "notes.txt") << "mine\n";
+  std::ofstream(dir / "out" / "report.html") << "an earlier report\n";
+  const RunResult r = run_experiment(x, {dir / "out", true, selection({"brf.nc", "energy.csv"})});
+  EXPECT_EQ(names(), (std::vector<std::string>{"brf.nc", "energy.csv", "notes.txt", "run.json"}));
+  EXPECT_EQ(r.removed, (std::vector<std::string>{"brf.csv", "brf.png", "brf.svg", "fractions.csv", "patches.csv",
+                                                 "report.html", "scene.ply"}));
+  // A sweep written over it keeps its record and drops the single run's brf.nc; a run over the sweep drops
+  // the record.
+  std::ofstream(dir / "s.yaml") << std::string(test::small_canopy_yaml) + "sweep:\n  sun.zenith: [20, 40]\n";
+  const SweepResult s = run_sweep(dir / "s.yaml", {dir / "out", true});
+  EXPECT_EQ(names(), (std::vector<std::string>{"brf.csv", "combinations", "energy.csv", "lut.nc", "notes.txt", "run.json"}));
+  EXPECT_EQ(s.removed, std::vector<std::string>{"brf.nc"});
+  run_experiment(x, {dir / "out", true, selection({"brf.csv"})});
+  EXPECT_EQ(names(), (std::vector<std::string>{"brf.csv", "notes.txt", "run.json"}));
+  fs::remove_all(dir);
 }

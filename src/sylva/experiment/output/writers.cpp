@@ -1,5 +1,6 @@
 #include <sylva/experiment/output/writers.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <span>
@@ -7,6 +8,8 @@
 #include <fmt/format.h>
 
 #include <sylva/core/cancel.hpp>
+#include <sylva/core/error.hpp>
+#include <sylva/formats/outputs.hpp>
 #include <sylva/experiment/output/netcdf_output.hpp>
 #include <sylva/experiment/output/plots.hpp>
 #include <sylva/experiment/output/tables.hpp>
@@ -168,6 +171,28 @@ std::vector<std::string> planned_outputs(const Experiment& x, const RunOptions& 
         if (plan.writes(file)) f.push_back(file);
   f.push_back("run.json");
   return f;
+}
+
+std::vector<std::string> remove_stale_outputs(const std::filesystem::path& dir,
+                                              const std::vector<std::filesystem::path>& written) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> names;
+  for (const fs::path& p : written) names.push_back(p.lexically_relative(dir).begin()->string());
+  const auto kept = [&](const std::string& name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  std::vector<std::string> stale;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool ours = e.is_directory(ec) ? name == "combinations"
+                                         : format_of_file(name) || name == "lut.nc" || name == "report.html";
+    if (ours && !kept(name)) stale.push_back(name);
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const std::string& name : stale) {
+    fs::remove_all(dir / name, ec);
+    if (ec) throw IoError(fmt::format("cannot remove '{}', a file of an earlier run: {}", (dir / name).string(), ec.message()));
+  }
+  return stale;
 }
 
 }  // namespace sylva

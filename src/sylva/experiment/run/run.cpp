@@ -76,6 +76,7 @@ void write_folder(const Experiment& x, RunResult& res, const RunOptions& o, Cloc
   res.seconds_total += since(t0);
   write_text(o.out / "run.json", run_record(x, res));
   res.files.push_back(o.out / "run.json");
+  res.removed = remove_stale_outputs(o.out, res.files);  // last: an interrupted run leaves the earlier files
 }
 
 // Every solver's run, with the sun's check on the primary one; nothing written.

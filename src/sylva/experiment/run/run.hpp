@@ -43,6 +43,7 @@ struct RunResult {
   std::vector<std::filesystem::path> files;  // written
   std::vector<std::string> warnings;          // in the run summary and run.json (radiative/sun_check.hpp)
   std::vector<std::string> skipped;           // files the default output choice left out, and how to ask for them
+  std::vector<std::string> removed;           // an earlier run's files this one did not write again, removed
 
   // Whose tables are brf.csv, energy.csv and patches.csv.
   const SolverRun& primary() const { return runs.front(); }

@@ -16,6 +16,7 @@
 #include <sylva/core/resources.hpp>
 #include <sylva/experiment/output/lut_netcdf.hpp>
 #include <sylva/experiment/output/tables.hpp>
+#include <sylva/experiment/output/writers.hpp>
 #include <sylva/experiment/run/estimate.hpp>
 #include <sylva/experiment/run/solvers.hpp>
 #include <sylva/experiment/run/sweep_record.hpp>
@@ -375,6 +376,9 @@ SweepResult run_sweep(const ExperimentSpec& spec, const RunOptions& o) {
                                        {"scenes_built", res.scenes_built}, {"solvers_made", res.solvers_made},
                                        {"seconds", res.seconds_total}, {"ranks", group.size()}};
   res.files = write_tables(spec, plan, o, all, summary);
+  std::vector<std::filesystem::path> kept = res.files;
+  kept.push_back(records.dir());
+  res.removed = remove_stale_outputs(o.out, kept);
   return res;
 }
 

@@ -37,6 +37,7 @@ struct SweepResult {
   std::size_t resumed = 0;  // combinations taken from the folder's record (--resume)
   double seconds_total = 0;
   std::vector<std::filesystem::path> files;
+  std::vector<std::string> removed;  // an earlier run's files the sweep did not write, removed (--force)
 };
 
 // Collective over the active ranks; rank 0's result lists the files written (the others' none). With

@@ -69,6 +69,8 @@ sylva_bad_input(empty_scene empty_scene.yaml 1 run "sylva: error: .*empty_scene.
 sylva_bad_input(band_count band_count.yaml 1 run "sylva: error: .*band_count.yaml:6:23: materials.soil.reflectance: has 3 values for 2 bands \\(red, nir\\)")
 sylva_bad_input(spectrum_value spectrum_value.yaml 1 run
   "sylva: error: .*spectrum_value.yaml:5:20: materials.leaf.spectrum: .*spectrum_value.csv:4: reflectance 1.3 at 700 nm is outside \\[0, 1\\]")
+sylva_bad_input(leaf_without_transmittance leaf_without_transmittance.yaml 1 run
+  "sylva: error: .*leaf_without_transmittance.yaml:5:20: materials.leaf.spectrum: the scene's leaves are 'leaf', and it gives no transmittance \\(its spectrum file has no transmittance column\\): give one .*or write `kind: opaque` for leaves that transmit nothing")
 sylva_bad_input(wrong_type wrong_type.yaml 1 run "sylva: error: .*wrong_type.yaml:10:26: scene.random_leaves.count: expected a whole number, found 'many'")
 sylva_bad_input(obj_index obj_index.yaml 1 scene "sylva: error: .*index_out_of_range.obj:4: face vertex index 4 is out of range \\(the file has 3 vertices so far\\)")
 sylva_bad_input(obj_nan obj_nan.yaml 1 scene "sylva: error: .*nan.obj:2: vertex z inf is not finite")

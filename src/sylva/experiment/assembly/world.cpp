@@ -1,5 +1,7 @@
 #include <sylva/experiment/assembly/world.hpp>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <sylva/experiment/assembly/crowns_file.hpp>
@@ -10,8 +12,17 @@ namespace sylva {
 namespace {
 
 // A material: its kind, then each side from its spectrum file or per-band lists (experiment/spec/spectra_input.hpp).
-ComponentOptics read_material(YamlMap m, const std::string& name, const BandSet& bands, bool is_ground) {
+// A material of the scene's leaves (is_leaf) must say whether they transmit: a spectrum without a
+// transmittance column would otherwise make them opaque without a word.
+ComponentOptics read_material(YamlMap m, const std::string& name, const BandSet& bands, bool is_ground, bool is_leaf = false) {
   MaterialSide front = read_material_side(m, false, bands);
+  if (is_leaf && !front.transmittance && !m.has("kind")) {
+    const bool spectrum = m.has("spectrum");
+    m.fail(spectrum ? "spectrum" : "reflectance",
+           fmt::format("the scene's leaves are '{}', and it gives no transmittance{}: give one (a `transmittance` list, or a "
+                       "`transmittance` column in the spectrum file), or write `kind: opaque` for leaves that transmit nothing",
+                       name, spectrum ? " (its spectrum file has no transmittance column)" : ""));
+  }
   std::string kind = m.get_or<std::string>("kind", is_ground ? "ground" : (front.transmittance ? "leaf" : "opaque"));
   if (!front.reflectance) front.reflectance = read_band_values(m, "reflectance", bands);  // missing: named so
   const MaterialSide back = read_material_side(m, true, bands);
@@ -129,7 +140,9 @@ OpticalTable read_optics(YamlMap& top, const Scene& scene, const BandSet& bands,
   OpticalTable optics(bands);
   YamlMap materials = top.map("materials");
   for (const std::string& key : materials.keys())
-    optics.add(read_material(materials.map(key), key, bands, key == report.ground_component));
+    optics.add(read_material(materials.map(key), key, bands, key == report.ground_component,
+                             std::find(report.leaf_components.begin(), report.leaf_components.end(), key) !=
+                                 report.leaf_components.end()));
   add_crown_optics(report, optics);
   check_materials(scene, optics, report, materials);
   return optics;

@@ -71,6 +71,12 @@ sylva_bad_input(spectrum_value spectrum_value.yaml 1 run
   "sylva: error: .*spectrum_value.yaml:5:20: materials.leaf.spectrum: .*spectrum_value.csv:4: reflectance 1.3 at 700 nm is outside \\[0, 1\\]")
 sylva_bad_input(leaf_without_transmittance leaf_without_transmittance.yaml 1 run
   "sylva: error: .*leaf_without_transmittance.yaml:5:20: materials.leaf.spectrum: the scene's leaves are 'leaf', and it gives no transmittance \\(its spectrum file has no transmittance column\\): give one .*or write `kind: opaque` for leaves that transmit nothing")
+sylva_bad_input(view_key view_key.yaml 1 run
+  "sylva: error: .*view_key.yaml:11:34: sensor.views\\[0\\].vza: is not a key of a view \\(known keys: zenith, azimuth")
+sylva_bad_input(view_azimuth_360 view_azimuth_360.yaml 1 run
+  "sylva: error: .*view_azimuth_360.yaml:11:50: sensor.views\\[0\\].azimuth: 360 is outside \\[0, 360\\)")
+sylva_bad_input(view_twice view_twice.yaml 1 run
+  "sylva: error: .*view_twice.yaml:11:64: sensor.views\\[1\\].zenith: sensor.views\\[1\\] is the same view as sensor.views\\[0\\] \\(zenith 10, azimuth 45\\): list each view once")
 sylva_bad_input(wrong_type wrong_type.yaml 1 run "sylva: error: .*wrong_type.yaml:10:26: scene.random_leaves.count: expected a whole number, found 'many'")
 sylva_bad_input(obj_index obj_index.yaml 1 scene "sylva: error: .*index_out_of_range.obj:4: face vertex index 4 is out of range \\(the file has 3 vertices so far\\)")
 sylva_bad_input(obj_nan obj_nan.yaml 1 scene "sylva: error: .*nan.obj:2: vertex z inf is not finite")

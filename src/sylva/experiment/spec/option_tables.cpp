@@ -36,7 +36,7 @@ std::vector<OptionRow> section_option_rows(std::string_view section) {
     rows.push_back({"zenith", "`{from: -65, to: 65, step: 5}`", "(-90, 90)", "degrees",
                     "signed view zeniths (> 0 toward the plane's azimuth): a range, a list (`[0, 20, -40]`) or one number"});
     rows.push_back({"hemisphere", "", "", "degrees", "instead of planes: `{max_zenith: 75, zenith_step: 5, azimuth_step: 15}`"});
-    rows.push_back({"views", "", "zenith [0, 89.9], azimuth [0, 360]", "degrees",
+    rows.push_back({"views", "", "zenith [0, 89.9], azimuth [0, 360)", "degrees",
                     "instead of planes: an explicit list `[{zenith: 10, azimuth: 45}, ...]` (the sensor's azimuth); "
                     "brf.csv holds them, no plot is drawn"});
   } else {

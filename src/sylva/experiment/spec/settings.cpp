@@ -87,12 +87,26 @@ std::vector<double> read_zeniths(YamlMap& s) {
   return out;
 }
 
-// sensor.views: an explicit list of {zenith, azimuth} (degrees: zenith in [0, 90), the sensor's azimuth).
+// sensor.views: an explicit list of {zenith, azimuth} (degrees: zenith in [0, 89.9], the sensor's azimuth
+// in [0, 360)), each view once: a key of another name, and a view listed twice, are errors at their line.
 std::vector<ViewDirection> read_view_list(YamlMap& s) {
   std::vector<ViewDirection> out;
-  for (YamlMap& v : s.maps("views")) out.push_back({v.get_number("zenith", 0, 89.9), v.get_number("azimuth", 0, 360)});
+  std::vector<YamlMap> views = s.maps("views");
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    YamlMap& v = views[i];
+    for (const std::string& k : v.keys())
+      if (k != "zenith" && k != "azimuth")
+        v.fail(k, "is not a key of a view (known keys: zenith, azimuth; the zenith is unsigned, 0 to 89.9, the "
+                  "sensor's azimuth gives its side)");
+    const double zenith = v.get_number("zenith", 0, 89.9), azimuth = v.get_number("azimuth", 0, 360);
+    if (azimuth == 360) v.fail("azimuth", "360 is outside [0, 360) (the same azimuth is 0)");
+    out.push_back({zenith, azimuth});
+    for (std::size_t j = 0; j < i; ++j)
+      if (out[j].vza_deg == zenith && (zenith == 0 || out[j].vaa_deg == azimuth))
+        v.fail("zenith", fmt::format("sensor.views[{}] is the same view as sensor.views[{}] (zenith {}{}): list each "
+                                     "view once", i, j, zenith, zenith == 0 ? ", nadir at any azimuth" : fmt::format(", azimuth {}", azimuth)));
+  }
   if (out.empty()) s.fail("views", "an empty list of views");
-  for (ViewDirection& v : out) v.vaa_deg = std::fmod(v.vaa_deg, 360.0);
   return out;
 }
 

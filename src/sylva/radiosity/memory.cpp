@@ -58,9 +58,11 @@ RadiosityMemory peak_of(const RadiativeScene& world, const RadiosityOptions& o, 
       {earlier_lists + lists + slots, held + sunlit + iteration},
       {o.keep_form_factors ? replicates * lists : 0, end + sunlit},
   };
-  return *std::max_element(std::begin(phases), std::end(phases), [](const RadiosityMemory& a, const RadiosityMemory& b) {
+  RadiosityMemory peak = *std::max_element(std::begin(phases), std::end(phases), [](const RadiosityMemory& a, const RadiosityMemory& b) {
     return a.form_factors + a.solution < b.form_factors + b.solution;
   });
+  peak.lists = o.keep_form_factors ? replicates * lists : lists;
+  return peak;
 }
 
 }  // namespace

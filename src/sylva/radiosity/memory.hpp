@@ -14,6 +14,9 @@ struct RadiosityMemory {
   std::uint64_t form_factors = 0;  // bytes at the peak: the rays' targets while casting, the coded lists
   std::uint64_t solution = 0;      // bytes at the peak: the per-side arrays, the sunlit fractions
   std::uint64_t form_factor_rays = 0, sun_rays = 0;  // cast in all (every replicate)
+  // The coded lists of one replicate's form factors when built (with keep_form_factors, of every replicate):
+  // above `form_factors` when the peak comes after they are released (many bands: the solution's arrays).
+  std::uint64_t lists = 0;
 };
 
 // `replicate`: one replicate's options (its share of the rays); `replicates`: how many are solved one

@@ -50,9 +50,13 @@ std::string RunEstimate::summary(const ElementMap& elements) const {
   const std::string patches = elements.split() ? fmt::format("{} patches ({} elements)", elements.patches, elements.elements())
                                                : fmt::format("{} patches", elements.patches);
   const std::string per_rank = ranks().distributed() ? fmt::format(" per rank (of {}; the scene on every rank)", ranks().size()) : "";
-  return fmt::format("estimate: {}, {} of memory{} (scene {}, form factors {}, solution {}, outputs {}), {}", patches, format_bytes(total_bytes()), per_rank,
-                     format_bytes(scene_bytes), format_bytes(form_factor_bytes),
-                     format_bytes(solution_bytes + photon_bytes), format_bytes(output_bytes), rays);
+  // The parts are those held at the peak; form-factor lists released before it are named beside them.
+  const std::string lists = form_factor_list_bytes > form_factor_bytes
+                                ? fmt::format("; the form-factor lists, {}, are released before it", format_bytes(form_factor_list_bytes))
+                                : "";
+  return fmt::format("estimate: {}, {} of memory{} at its peak (scene {}, form factors {}, solution {}, outputs {}{}), {}", patches,
+                     format_bytes(total_bytes()), per_rank, format_bytes(scene_bytes), format_bytes(form_factor_bytes),
+                     format_bytes(solution_bytes + photon_bytes), format_bytes(output_bytes), lists, rays);
 }
 
 void check_run_memory(const Experiment& x, const OutputSelection& outputs) {

@@ -17,7 +17,8 @@ struct RunEstimate {
   // Radiosity's peak beside the scene (the largest of its phases: the lists built, the iteration, the end;
   // estimate.cpp), as what the form factors hold then (per-ray targets and the lists) and the rest (the
   // solution's and the iteration's per-side, per-band arrays, the sunlit fractions).
-  std::uint64_t form_factor_bytes = 0;
+  std::uint64_t form_factor_bytes = 0;   // held at the peak
+  std::uint64_t form_factor_list_bytes = 0;  // the lists when built (more than the above when released before the peak)
   std::uint64_t solution_bytes = 0;
   std::uint64_t photon_bytes = 0;        // photon tallies (per view, per patch side, per band and batch)
   // The writers' own (after the solve, when the hit lists are gone): per-patch sums of split elements for

@@ -23,6 +23,7 @@ std::unique_ptr<Solver> make_radiosity(const Experiment& x) {
 void estimate_radiosity(const Experiment& x, RunEstimate& e) {
   const RadiosityMemory m = estimate_radiosity_memory(x.world, x.radiosity_replicate(0), x.setup.replicates, int(ranks().size()));
   e.form_factor_bytes = m.form_factors;
+  e.form_factor_list_bytes = m.lists;
   e.solution_bytes = m.solution;
   e.form_factor_rays = m.form_factor_rays;
   e.sun_rays = m.sun_rays;

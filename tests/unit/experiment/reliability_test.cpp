@@ -190,3 +190,26 @@ TEST_F(Reliability, AnInterruptedRunLeavesNoPartialFile) {
   EXPECT_EQ(run_experiment(x, {out, true}).files.size(), planned_outputs(x).size());
   fs::remove_all(out);
 }
+
+// With many bands the peak comes after the form factors' lists are released: the estimate's parts are the
+// peak's, and the lists are named beside them rather than shown as 0 B.
+TEST(Estimate, NamesTheFormFactorListsReleasedBeforeThePeak) {
+  std::string text = replace_once(test::small_canopy_yaml, "  - {name: red, nm: 671}\n  - {name: nir, nm: 867}\n",
+                                  "  {from: 400, to: 2400, step: 50}\n");
+  text = replace_once(text, "bands:\n", "bands:");
+  text = replace_once(text, "leaf: {reflectance: [0.07, 0.51], transmittance: [0.03, 0.43]}", "leaf: {reflectance: 0.1, transmittance: 0.05}");
+  text = replace_once(text, "soil: {reflectance: [0.19, 0.56]}", "soil: {reflectance: 0.2}");
+  text = replace_once(text, "rays_per_side: 16", "rays_per_side: 4");
+  const Experiment x = parse_experiment(text, "x.yaml");
+  ASSERT_EQ(x.bands.size(), 41u);
+  const RunEstimate e = estimate_run(x, x.outputs);
+  ASSERT_GT(e.form_factor_list_bytes, e.form_factor_bytes);
+  const std::string s = e.summary(x.world.elements());
+  EXPECT_NE(s.find(" of memory at its peak (scene "), std::string::npos) << s;
+  EXPECT_NE(s.find("; the form-factor lists, " + format_bytes(e.form_factor_list_bytes) + ", are released before it)"),
+            std::string::npos) << s;
+  // With few bands the lists are the peak, and nothing is said beside them.
+  const Experiment two = parse_experiment(test::small_canopy_yaml, "x.yaml");
+  const RunEstimate f = estimate_run(two, two.outputs);
+  EXPECT_EQ(f.summary(two.world.elements()).find("released before it"), std::string::npos);
+}

@@ -37,6 +37,8 @@ foreach(f IN LISTS python_files)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f} VERBATIM)
   list(APPEND copied ${CMAKE_CURRENT_BINARY_DIR}/${f})
 endforeach()
+# What the module was built for, so that an import by another interpreter says which to use.
+configure_file(sylva/_build.py.in ${package_dir}/_build.py @ONLY)
 add_custom_target(sylva_python_files ALL DEPENDS ${copied})
 add_dependencies(sylva_python sylva_python_files)
 

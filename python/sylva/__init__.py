@@ -21,9 +21,26 @@ import tempfile
 from collections.abc import Mapping
 from typing import Optional, Sequence, Union
 
-import numpy as np
+from ._build import PYTHON as _BUILT_FOR, PYTHON_VERSION as _BUILT_FOR_VERSION
 
-from . import _sylva
+
+def _import_error(what: str, error: ImportError) -> ImportError:
+    """An import this interpreter cannot make, with the interpreter the module was built for."""
+    return ImportError(
+        f"sylva: {sys.executable} (Python {sys.version.split()[0]}) cannot import {what} ({error}). This build of "
+        f"sylva is for {_BUILT_FOR} (Python {_BUILT_FOR_VERSION}): run it with that interpreter, e.g. "
+        f"`PYTHONPATH=build/python {_BUILT_FOR} ...`, or build sylva for this one "
+        "(cmake -DPython3_EXECUTABLE=... with its numpy and headers)")
+
+
+try:
+    import numpy as np
+except ImportError as _e:
+    raise _import_error("numpy", _e) from _e
+try:
+    from . import _sylva
+except ImportError as _e:
+    raise _import_error("the compiled module sylva._sylva", _e) from _e
 from ._sylva import (
     Error,
     InputError,

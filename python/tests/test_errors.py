@@ -1,5 +1,7 @@
 """Library errors arrive as sylva.Error subclasses carrying the library's message and place."""
 
+import os
+
 import pytest
 
 import sylva
@@ -61,3 +63,20 @@ def test_a_limit():
     g = sylva.lsystem.parse_grammar("axiom: A\nderivation length: 30\nA -> A A\n", name="g.lsys")
     with pytest.raises(sylva.LimitError):
         sylva.lsystem.grow(g, max_modules=1000)
+
+
+def test_an_interpreter_without_numpy_is_told_which_one_the_module_is_for(tmp_path):
+    # A numpy that cannot be imported, ahead of the real one: as an interpreter without numpy sees it.
+    fake = tmp_path / "numpy"
+    fake.mkdir()
+    (fake / "__init__.py").write_text("raise ModuleNotFoundError(\"No module named 'numpy'\")\n")
+    import subprocess
+    import sys
+    import sylva
+    env = dict(os.environ, PYTHONPATH=f"{tmp_path}{os.pathsep}{os.path.dirname(os.path.dirname(sylva.__file__))}")
+    r = subprocess.run([sys.executable, "-c", "import sylva"], env=env, capture_output=True, text=True)
+    assert r.returncode != 0
+    last = r.stderr.strip().splitlines()[-1]
+    assert last.startswith(f"ImportError: sylva: {sys.executable} (Python "), last
+    assert "cannot import numpy (No module named 'numpy'). This build of sylva is for " in last, last
+    assert sylva._BUILT_FOR in last and "PYTHONPATH=build/python" in last, last

@@ -8,6 +8,7 @@
 #include <sylva/experiment/run/run.hpp>
 #include <sylva/experiment/run/solvers.hpp>
 #include <sylva/experiment/output/lut_netcdf.hpp>
+#include <sylva/experiment/output/netcdf_output.hpp>
 #include <sylva/experiment/run/sweep.hpp>
 #include <sylva/formats/outputs.hpp>
 #include <sylva/version_info.hpp>
@@ -283,6 +284,15 @@ void bind_experiment(py::module_& m) {
   py::class_<Run>(m, "_Run", "A finished run (use sylva.run_experiment, which wraps it in RunResult).")
       .def_readonly("experiment", &Run::experiment)
       .def_property_readonly("solver", [](const Run& r) { return solver_name(r.experiment->solver); })
+      .def(
+          "write_netcdf",
+          [](const Run& r, const std::filesystem::path& path, bool photon) {
+            const SolverRun& s = photon ? *r.result.photon() : r.result.primary();
+            py::gil_scoped_release release;
+            write_brf_netcdf(*r.experiment, s, path);
+          },
+          py::arg("path"), py::arg("photon") = false,
+          "Writes brf.nc of the primary solver's results (photon=True: of the photons of solver 'both') to `path`.")
       .def("brf", [](const Run& r) { return brf_dict(r.experiment->bands, r.result.primary().brf); })
       .def("energy", [](const Run& r) { return energy_dict(r.experiment->bands, r.result.primary().solution.energy); })
       .def("radiosity",

@@ -8,7 +8,6 @@ from north (+y) toward east (+x). Irradiance in W/m^2, flux in W, areas in m^2, 
 
 from __future__ import annotations
 
-import datetime
 import os
 from dataclasses import dataclass, field, fields
 from typing import Optional
@@ -264,7 +263,7 @@ class PhotonResult:
 
     def to_xarray(self):
         """The photons' results as brf_photon.nc holds them (RunResult.to_xarray)."""
-        return _run_dataset(self._run.experiment, self.brf, self.energy, "photon")
+        return _run_dataset(self._run, photon=self._run.solver == "both")
 
 
 def _brf_table(d: dict, experiment) -> BrfTable:
@@ -273,25 +272,15 @@ def _brf_table(d: dict, experiment) -> BrfTable:
     return _build(BrfTable, d, fractions=fractions, quantity=quantity)
 
 
-def _run_dataset(experiment, brf: BrfTable, energy: EnergyBudget, solver: str):
-    """One solver's BRF and energy budget with the global attributes of brf.nc."""
-    ds = brf.to_xarray().merge(energy.to_xarray(experiment.wavelength_nm), combine_attrs="override")
-    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    title = f"canopy {brf.quantity} and energy budget, {solver}"
-    ds.attrs = {
-        "Conventions": "CF-1.10",
-        "title": f"{experiment.name}: {title}" if experiment.name else title,
-        "source": f"sylva {_sylva.__version__} (git {_sylva.git_revision})",
-        "history": f"{now} written by sylva {_sylva.__version__}",
-        "experiment": str(experiment.path),
-        "experiment_text": experiment.source,
-        "solver": solver,
-        "seed": str(experiment.seed),
-        "sun_zenith_deg": float(experiment.sun_zenith_deg),
-        "sun_azimuth_deg": float(experiment.sun_azimuth_deg),
-        "diffuse_fraction": float(experiment.diffuse_fraction),
-    }
-    return ds
+def _run_dataset(run, photon: bool):
+    """One solver's brf.nc as a Dataset: written by the same code as `sylva run` writes it, read back."""
+    xr = _xarray()
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix="sylva_brf_") as tmp:
+        path = os.path.join(tmp, "brf.nc")
+        run.write_netcdf(path, photon)
+        with xr.open_dataset(path) as ds:
+            return ds.load()
 
 
 def _patch_results(run, d: dict) -> PatchResults:
@@ -345,7 +334,7 @@ class RunResult:
         variables and attributes of its brf.nc (docs/formats.md), at full precision; for solver 'both'
         the radiosity's (photon.to_xarray() gives brf_photon.nc's). Raises ImportError when xarray is
         not installed."""
-        return _run_dataset(self.experiment, self.brf, self.energy, "photon" if self.solver == "photon" else "radiosity")
+        return _run_dataset(self._run, photon=False)
 
     def write(self, out, force: bool = False, outputs=None) -> list:
         """Writes the run's folder, as `sylva run` does, from these results (nothing is solved again):

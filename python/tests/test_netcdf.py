@@ -38,12 +38,12 @@ def test_brf_nc_holds_brf_csv(xr, run):
     assert {p.name for p in out.iterdir()} >= {"brf.nc", "brf_photon.nc"}
     for stem in ("brf", "brf_photon"):
         with open_file(xr, out / f"{stem}.nc") as ds:
-            assert dict(ds.sizes) == {"band": 2, "view": 9, "component": 2}
+            assert dict(ds.sizes) == {"band": 2, "view": 9, "component": 2, "response_sample": 1}
             assert list(ds.band.values) == ["red", "nir"]
             assert ds.wavelength.attrs["units"] == "nm" and ds.vza.attrs["units"] == "degree"
             assert "clockwise from north" in ds.vaa.attrs["long_name"]
             assert ds.brf.dims == ("band", "view")
-            assert ds.brf.encoding["coordinates"] == "band wavelength vza vaa"
+            assert ds.brf.encoding["coordinates"] == "band wavelength vza vaa plane"
             rows = read_csv(out / f"{stem}.csv")
             assert len(rows) == 2 * 9
             for i, row in enumerate(rows):
@@ -77,7 +77,7 @@ def assert_same_dataset(file, made):
     """Same dimensions, coordinates, variables, values, attributes and coordinates attributes; the
     global attributes too but the history (the time each was made)."""
     assert dict(file.sizes) == dict(made.sizes)
-    assert set(file.coords) == set(made.coords) == {"band", "wavelength", "vza", "vaa", "component"}
+    assert set(file.coords) == set(made.coords) == {"band", "wavelength", "vza", "vaa", "plane", "component"}
     assert set(file.data_vars) == set(made.data_vars)
     for name in list(file.coords) + list(file.data_vars):
         assert file[name].dims == made[name].dims, name

@@ -3,6 +3,7 @@
 #include <netcdf.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -89,7 +90,7 @@ TEST(BrfNetcdf, HoldsBrfCsvWithItsCoordinatesAndUnits) {
     const std::string name = columns[c];
     EXPECT_EQ(nc.dimensions_of(name), (std::vector<std::string>{"band", "view"})) << name;
     EXPECT_EQ(nc.text(name, "units"), "1") << name;
-    EXPECT_EQ(nc.text(name, "coordinates"), "band wavelength vza vaa") << name;
+    EXPECT_EQ(nc.text(name, "coordinates"), "band wavelength vza vaa plane") << name;
     EXPECT_FALSE(nc.text(name, "long_name").empty()) << name;
     const std::vector<double> values = nc.doubles(name);
     for (std::size_t i = 0; i < rows.size(); ++i)
@@ -180,4 +181,54 @@ TEST(BrfNetcdf, AnUnwritablePathIsAnIoErrorNamingIt) {
       test::error_of([&] { write_brf_netcdf(run.x, run.result.primary(), run.dir / "taken" / "brf.nc"); });
   EXPECT_NE(taken.find((run.dir / "taken" / "brf.nc").string()), std::string::npos) << taken;
   EXPECT_EQ(std::distance(fs::directory_iterator(run.dir / "taken"), fs::directory_iterator()), 1);
+}
+
+// The views' planes, the sun, the bands' widths and responses and what the views saw are in the file too:
+// a plane is chosen by its coordinate, not by filtering vaa.
+TEST(BrfNetcdf, HoldsThePlanesTheSunTheBandResponsesAndTheViewFractions) {
+  const SmallRun& run = radiosity_run();
+  const NcFile nc(run.dir / "out" / "brf.nc");
+  EXPECT_EQ(nc.doubles("plane"), std::vector<double>(5, 180.0));  // the principal plane: the sun's azimuth
+  EXPECT_EQ(nc.text("plane", "units"), "degree");
+  EXPECT_EQ(nc.doubles("sun_zenith"), std::vector<double>{30});
+  EXPECT_EQ(nc.doubles("sun_azimuth"), std::vector<double>{180});
+  EXPECT_EQ(nc.text("sun_zenith", "standard_name"), "solar_zenith_angle");
+  EXPECT_EQ(nc.doubles("diffuse_fraction"), std::vector<double>{0});
+  // Bands seen at their centres: no width, one sample of 1 at the centre.
+  for (double w : nc.doubles("width")) EXPECT_TRUE(std::isnan(w));
+  EXPECT_EQ(nc.dimension("response_sample"), 1u);
+  EXPECT_EQ(nc.doubles("response_wavelength"), (std::vector<double>{671, 867}));
+  EXPECT_EQ(nc.doubles("response"), (std::vector<double>{1, 1}));
+  // fractions.csv: vza_deg,vaa_deg,sunlit_leaf,shaded_leaf,sunlit_soil,shaded_soil,other
+  const auto rows = csv_rows(run.dir / "out" / "fractions.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  const char* const seen[] = {"seen_sunlit_leaf", "seen_shaded_leaf", "seen_sunlit_soil", "seen_shaded_soil", "seen_other"};
+  for (std::size_t c = 0; c < 5; ++c) {
+    const std::vector<double> v = nc.doubles(seen[c]);
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(std::stod(rows[i][2 + c]), v[i], 5e-7) << seen[c] << " " << i;
+  }
+}
+
+TEST(BrfNetcdf, GaussianBandsKeepTheirWidthAndResponseAndListedViewsHaveNoPlane) {
+  std::string text = test::replace_once(test::small_canopy_yaml, "  - {name: red, nm: 671}\n  - {name: nir, nm: 867}\n",
+                                        "  - {name: red, nm: 671, width_nm: 30}\n  - {name: nir, nm: 867}\n");
+  text = test::replace_once(text, "sensor: {zenith: {from: -60, to: 60, step: 30}, rays: 256}",
+                            "sensor: {views: [{zenith: 20, azimuth: 45}, {zenith: 40, azimuth: 300}], rays: 256}");
+  const fs::path dir = test::fresh_temp_dir("netcdf_views");
+  run_experiment(parse_experiment(text, "x.yaml"), {dir / "out", false});
+  const NcFile nc(dir / "out" / "brf.nc");
+  EXPECT_FALSE(nc.has_variable("plane"));
+  EXPECT_EQ(nc.text("vza", "long_name"), "view zenith angle (the sensor's azimuth is vaa)");
+  EXPECT_EQ(nc.text("brf", "coordinates"), "band wavelength vza vaa");
+  const std::vector<double> width = nc.doubles("width");
+  EXPECT_EQ(width[0], 30);
+  EXPECT_TRUE(std::isnan(width[1]));
+  const std::size_t n = nc.dimension("response_sample");
+  EXPECT_EQ(n, 121u);  // the Gaussian's table
+  const std::vector<double> nm = nc.doubles("response_wavelength"), r = nc.doubles("response");
+  EXPECT_NEAR(nm[60], 671, 1e-9);
+  EXPECT_NEAR(r[60], 1, 1e-12);
+  EXPECT_EQ(nm[n], 867);  // the centre band: one sample, the rest NaN
+  EXPECT_TRUE(std::isnan(nm[n + 1]));
+  fs::remove_all(dir);
 }

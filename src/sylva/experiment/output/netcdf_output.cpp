@@ -3,6 +3,8 @@
 #include <sylva/experiment/output/netcdf_dataset.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -31,31 +33,106 @@ TextAttributes described(const std::string& long_name, const std::string& units,
   return {{"long_name", long_name}, {"units", units}, {"coordinates", coordinates}};
 }
 
-void write_coordinates(NetcdfDataset& nc, const Experiment& x, const SolverRun& run, const Dimensions& d) {
-  std::vector<std::string> names;
-  std::vector<double> wavelength, vza, vaa;
-  for (const Band& b : x.bands) {
-    names.push_back(b.name);
-    wavelength.push_back(b.centre_nm);
-  }
+// The views' angles; for views in planes, each one's plane too (its azimuth: vza > 0 toward it), so that a
+// plane is chosen by its coordinate rather than by vaa.
+void write_view_coordinates(NetcdfDataset& nc, const Experiment& x, const SolverRun& run, const Dimensions& d) {
+  std::vector<double> vza, vaa, plane;
   for (const BrfView& v : run.brf) {
     vza.push_back(v.view.vza_deg);
     vaa.push_back(v.view.vaa_deg);
+    plane.push_back(v.view.vza_deg >= 0 ? v.view.vaa_deg : std::fmod(v.view.vaa_deg + 180, 360));
   }
-  nc.labels("band", d.band, names, {{"long_name", "spectral band"}});
-  nc.variable(
-      "wavelength", {d.band}, wavelength,
-      {{"long_name", "centre wavelength of the band"}, {"standard_name", "radiation_wavelength"}, {"units", "nm"}});
+  const bool planes = x.view_layout == ViewLayout::plane;
   nc.variable("vza", {d.view}, vza,
-              {{"long_name",
-                "signed view zenith angle: > 0 toward the azimuth of the view's plane (in the principal plane the "
-                "sun's side, backscatter), < 0 opposite"},
+              {{"long_name", planes ? "signed view zenith angle: > 0 toward the azimuth of the view's plane (in the principal "
+                                      "plane the sun's side, backscatter), < 0 opposite"
+                                    : "view zenith angle (the sensor's azimuth is vaa)"},
                {"units", "degree"}});
   nc.variable("vaa", {d.view}, vaa,
               {{"long_name", "sensor azimuth angle, clockwise from north (+y) toward east (+x), in [0, 360)"},
                {"standard_name", "sensor_azimuth_angle"},
                {"units", "degree"}});
+  if (planes)
+    nc.variable("plane", {d.view}, plane,
+                {{"long_name", "azimuth of the view's plane, clockwise from north: vza > 0 toward it (the principal plane's "
+                               "is the sun's azimuth)"},
+                 {"units", "degree"}});
+}
+
+// The bands' widths and responses: a width (NaN where the response is not a Gaussian of one), and each
+// band's response as (wavelength, relative response) samples padded with NaN (a centre band: one sample).
+void write_band_responses(NetcdfDataset& nc, const Experiment& x, const Dimensions& d) {
+  std::size_t samples = 1;
+  for (const Band& b : x.bands) samples = std::max(samples, b.response.curve.size());
+  const int dim = nc.dimension("response_sample", samples);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> width, nm(x.bands.size() * samples, nan), response(x.bands.size() * samples, nan);
+  for (std::size_t i = 0; i < x.bands.size(); ++i) {
+    const Band& b = x.bands[i];
+    width.push_back(b.width_nm.value_or(nan));
+    const SampledCurve& c = b.response.curve;
+    if (c.empty()) {
+      nm[i * samples] = b.centre_nm;
+      response[i * samples] = 1;
+    }
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      nm[i * samples + k] = c.wavelength_nm[k];
+      response[i * samples + k] = c.value[k];
+    }
+  }
+  nc.variable("width", {d.band}, width,
+              {{"long_name", "full width at half maximum of the band's Gaussian response (NaN: not a Gaussian)"}, {"units", "nm"}});
+  nc.variable("response_wavelength", {d.band, dim}, nm,
+              {{"long_name", "wavelengths of the band's response samples (NaN past its last)"}, {"units", "nm"}});
+  nc.variable("response", {d.band, dim}, response,
+              {{"long_name", "relative spectral response of the band at response_wavelength, linear between samples and 0 "
+                             "outside (a band seen at its centre only: one sample of 1)"},
+               {"units", "1"}});
+}
+
+void write_coordinates(NetcdfDataset& nc, const Experiment& x, const SolverRun& run, const Dimensions& d) {
+  std::vector<std::string> names;
+  std::vector<double> wavelength;
+  for (const Band& b : x.bands) {
+    names.push_back(b.name);
+    wavelength.push_back(b.centre_nm);
+  }
+  nc.labels("band", d.band, names, {{"long_name", "spectral band"}});
+  nc.variable(
+      "wavelength", {d.band}, wavelength,
+      {{"long_name", "centre wavelength of the band"}, {"standard_name", "radiation_wavelength"}, {"units", "nm"}});
+  write_view_coordinates(nc, x, run, d);
   nc.labels("component", d.component, run.solution.energy.components, {{"long_name", "scene component"}});
+  write_band_responses(nc, x, d);
+}
+
+// What the views' rays saw (fractions.csv), where the estimator traces it (not photon tracing).
+void write_fractions(NetcdfDataset& nc, const SolverRun& run, const Dimensions& d) {
+  if (run.solution.photon) return;
+  const std::pair<const char*, double ViewFractions::*> parts[] = {
+      {"sunlit_leaf", &ViewFractions::sunlit_leaf}, {"shaded_leaf", &ViewFractions::shaded_leaf},
+      {"sunlit_soil", &ViewFractions::sunlit_soil}, {"shaded_soil", &ViewFractions::shaded_soil},
+      {"other", &ViewFractions::other}};
+  for (const auto& [name, member] : parts) {
+    std::vector<double> v;
+    for (const BrfView& b : run.brf) v.push_back(b.fractions.*member);
+    nc.variable(std::string("seen_") + name, {d.view}, v,
+                {{"long_name", fmt::format("fraction of the view's rays that see {} (fractions.csv)",
+                                           std::string(name) == "other" ? "neither leaf nor soil (the sky, a lost ray)"
+                                                                        : std::string(name).replace(std::string(name).find('_'), 1, " "))},
+                 {"units", "1"},
+                 {"coordinates", "vza vaa"}});
+  }
+}
+
+// The sun and the sky as variables (they are global attributes too).
+void write_light(NetcdfDataset& nc, const Experiment& x) {
+  const Illumination& light = x.world.light();
+  nc.variable("sun_zenith", {}, {light.sun_zenith_deg}, {{"long_name", "solar zenith angle"}, {"standard_name", "solar_zenith_angle"}, {"units", "degree"}});
+  nc.variable("sun_azimuth", {}, {light.sun_azimuth_deg},
+              {{"long_name", "solar azimuth angle, clockwise from north"}, {"standard_name", "solar_azimuth_angle"}, {"units", "degree"}});
+  nc.variable("diffuse_fraction", {}, {light.diffuse_fraction},
+              {{"long_name", "share of the horizontal irradiance that comes from the sky: E_sky / E_h"}, {"units", "1"}});
 }
 
 // One part of the BRF over (band, view), row-major: the order of brf.csv's rows.
@@ -70,9 +147,9 @@ void write_brf(NetcdfDataset& nc, const Experiment& x, const SolverRun& run, con
   const std::size_t nb = x.bands.size();
   const std::string kind = x.world.light().diffuse_fraction > 0 ? "hemispherical-directional reflectance factor (HDRF)"
                                                                 : "bidirectional reflectance factor (BRF)";
+  const std::string coordinates = x.view_layout == ViewLayout::plane ? std::string(brf_coordinates) + " plane" : brf_coordinates;
   const auto part = [&](const std::string& name, double BrfBand::*member, const std::string& long_name) {
-    nc.variable(name, {d.band, d.view}, per_band_and_view(run.brf, nb, member),
-                described(long_name, "1", brf_coordinates));
+    nc.variable(name, {d.band, d.view}, per_band_and_view(run.brf, nb, member), described(long_name, "1", coordinates));
   };
   part("brf", &BrfBand::brf, "canopy " + kind + ": pi L / E_h");
   part("stderr", &BrfBand::standard_error, "standard error of brf");
@@ -149,6 +226,8 @@ void write_brf_netcdf(const Experiment& x, const SolverRun& run, const std::file
   write_coordinates(nc, x, run, d);
   write_brf(nc, x, run, d);
   write_energy(nc, x, run.solution.energy, d);
+  write_fractions(nc, run, d);
+  write_light(nc, x);
   nc.save();
 }
 

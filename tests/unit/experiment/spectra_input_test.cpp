@@ -79,7 +79,7 @@ TEST(SpectraInput, ABandResponseFile) {
   const Folder f;
   f.file("leaf.csv", "wavelength_nm,reflectance\n500,0.0\n620,0.6\n800,0.6\n");
   f.file("box.csv", "wavelength_nm,response\n600,1\n650,1\n");
-  const Experiment x = f.load(canopy("[{name: box, response: box.csv}]", "{spectrum: leaf.csv}"));
+  const Experiment x = f.load(canopy("[{name: box, response: box.csv}]", "{spectrum: leaf.csv, kind: opaque}"));
   EXPECT_DOUBLE_EQ(x.bands[0].centre_nm, 625);  // the response's centroid when nm is not given
   EXPECT_EQ(x.bands[0].response.shape, ResponseShape::sampled);
   EXPECT_NEAR(x.world.optics().find("leaf")->front.reflectance[0], 0.58, 1e-14);  // (20 * 0.55 + 30 * 0.6) / 50

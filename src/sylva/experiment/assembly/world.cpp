@@ -16,6 +16,9 @@ namespace {
 // transmittance column would otherwise make them opaque without a word.
 ComponentOptics read_material(YamlMap m, const std::string& name, const BandSet& bands, bool is_ground, bool is_leaf = false) {
   MaterialSide front = read_material_side(m, false, bands);
+  std::string kind = m.get_or<std::string>("kind", is_ground ? "ground" : (front.transmittance ? "leaf" : "opaque"));
+  if (!front.reflectance) front.reflectance = read_band_values(m, "reflectance", bands);  // missing: named so
+  const MaterialSide back = read_material_side(m, true, bands);
   if (is_leaf && !front.transmittance && !m.has("kind")) {
     const bool spectrum = m.has("spectrum");
     m.fail(spectrum ? "spectrum" : "reflectance",
@@ -23,9 +26,6 @@ ComponentOptics read_material(YamlMap m, const std::string& name, const BandSet&
                        "`transmittance` column in the spectrum file), or write `kind: opaque` for leaves that transmit nothing",
                        name, spectrum ? " (its spectrum file has no transmittance column)" : ""));
   }
-  std::string kind = m.get_or<std::string>("kind", is_ground ? "ground" : (front.transmittance ? "leaf" : "opaque"));
-  if (!front.reflectance) front.reflectance = read_band_values(m, "reflectance", bands);  // missing: named so
-  const MaterialSide back = read_material_side(m, true, bands);
   ComponentOptics c;
   if (kind == "leaf") {
     c = ComponentOptics::two_sided(name, *front.reflectance, front.transmittance.value_or(BandValues(bands.size(), 0.0)));
